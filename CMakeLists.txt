@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(proctex VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PROCTEX_BUILD_TESTS "Build the unit and command-line tests" ON)
+option(PROCTEX_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and libnoise)" ON)
+
+include(cmake/ProctexOptions.cmake)
+
+find_package(TBB REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+
+if(PROCTEX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(cmake/ProctexTesting.cmake)
+endif()
+
+add_subdirectory(src/proctex/base)
+add_subdirectory(src/proctex/noise)
+add_subdirectory(src/proctex/image)
+add_subdirectory(cli)
+if(PROCTEX_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(PROCTEX_BUILD_TESTS)
+  add_subdirectory(tests/cli)
+endif()

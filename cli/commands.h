@@ -1,0 +1,12 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the top-level app. A command's
+// callback throws proctex::UserError for bad input; main() turns that into one line on stderr
+// and exit status 2.
+#include <CLI/CLI.hpp>
+
+namespace proctex::cli {
+
+void add_noise_command(CLI::App& app);
+void add_spectrum_command(CLI::App& app);
+
+}  // namespace proctex::cli

@@ -1,0 +1,38 @@
+// The proctex command: parses the subcommand and reports user errors as one line, exit 2.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "cli/commands.h"
+#include "proctex/base/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"proctex: procedural textures (noise, texture language, rendering)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "proctex 0.1.0");
+  proctex::cli::add_noise_command(app);
+  proctex::cli::add_spectrum_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string message = e.what();
+    for (char& c : message) {
+      if (c == '\n') c = ' ';
+    }
+    std::fprintf(stderr, "proctex: error: %s\n", message.c_str());
+    return 2;
+  } catch (const proctex::UserError& e) {
+    std::fprintf(stderr, "proctex: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "proctex: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+# Compiler settings shared by every proctex target.
+#
+# -ffp-contract=off: the scalar reference and every SIMD build of a kernel must give the same
+# bits, so the compiler may not fuse a*b+c into an FMA in one build and not in another.
+# No -march=native: the shipped binary runs anywhere x86-64; AVX2 and AVX-512 kernels are compiled
+# separately (proctex_isa_flags) and chosen at run time.
+add_library(proctex_options INTERFACE)
+target_compile_options(proctex_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -ffp-contract=off -fno-math-errno -fno-trapping-math)
+target_include_directories(proctex_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
+# Flags for the per-instruction-set kernel builds.
+set(PROCTEX_ISA_FLAGS_generic "")
+set(PROCTEX_ISA_FLAGS_avx2 -mavx2 -mfma -mbmi2 -mf16c -mprefer-vector-width=256)
+set(PROCTEX_ISA_FLAGS_avx512 -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx2 -mfma -mbmi2
+    -mprefer-vector-width=512)

@@ -1,0 +1,27 @@
+#pragma once
+// Reading and writing images. The format is chosen by the file extension (case-insensitive).
+//
+//   .png             8-bit, 1-4 channels; stores round(255 * clamp(v, 0, 1)) with no transfer
+//                    curve (values are written as they are, not sRGB-encoded); NaN stores 0.
+//   .exr             32-bit float, any channel count.
+//   .npy             float32 little-endian, NumPy format 1.0; shape (H, W) for one channel,
+//                    otherwise (H, W, C).
+//   .jpg .jpeg .tif .tiff   read only (8- and 16-bit data are scaled to [0, 1]).
+//
+// Every failure a user can cause (unknown extension, missing or malformed file, unwritable
+// directory) is a proctex::UserError whose message starts with the path and says what is wrong.
+// Writes go through a temporary file, so a failed write leaves no file behind.
+#include <filesystem>
+
+#include "proctex/image/image.h"
+
+namespace proctex::image {
+
+void write_image(const Image& image, const std::filesystem::path& path);
+
+// Reads PNG, JPEG, TIFF and EXR through OpenImageIO and .npy (float32 or float64, 2-D or 3-D,
+// C order, either byte order; format versions 1-3) directly. Alpha is returned as stored
+// (never premultiplied).
+Image read_image(const std::filesystem::path& path);
+
+}  // namespace proctex::image

@@ -1,0 +1,265 @@
+#include "proctex/image/image_io.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "proctex/base/error.h"
+
+namespace proctex::image {
+namespace {
+namespace fs = std::filesystem;
+
+class ImageIoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static int counter = 0;
+    dir_ = fs::temp_directory_path() / ("proctex_image_io_test_" + std::to_string(::getpid()) +
+                                        "_" + std::to_string(counter++));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+  std::size_t file_count() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
+  }
+  void write_bytes(const fs::path& p, const std::string& bytes) const {
+    std::ofstream(p, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  // Message of the UserError that fn throws, or "" when it throws none.
+  template <typename Fn>
+  static std::string error_of(Fn&& fn) {
+    try {
+      fn();
+    } catch (const UserError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+// Values on the 8-bit grid, so a PNG round trip is exact.
+Image quantized_ramp(int w, int h, int c) {
+  Image image(w, h, c);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    image.pixels[i] = static_cast<float>((i * 37) % 256) / 255.0f;
+  }
+  return image;
+}
+
+void expect_same(const Image& a, const Image& b, float tolerance) {
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  ASSERT_EQ(a.channels, b.channels);
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    ASSERT_NEAR(a.pixels[i], b.pixels[i], tolerance) << "at element " << i;
+  }
+}
+
+TEST_F(ImageIoTest, PngRoundTripsOneToFourChannels) {
+  for (int c = 1; c <= 4; ++c) {
+    const Image image = quantized_ramp(7, 5, c);
+    const fs::path p = path("ramp" + std::to_string(c) + ".png");
+    write_image(image, p);
+    expect_same(read_image(p), image, 1e-6f);
+  }
+}
+
+TEST_F(ImageIoTest, PngStoresClampedValuesWithoutTransferCurve) {
+  Image image(4, 1, 1);
+  image.pixels = {0.5f, -1.0f, 2.0f, NAN};
+  write_image(image, path("clamp.png"));
+  const Image back = read_image(path("clamp.png"));
+  EXPECT_NEAR(back.pixels[0], 128.0f / 255.0f, 1e-6f);  // linear 0.5, not sRGB-encoded 0.735
+  EXPECT_EQ(back.pixels[1], 0.0f);
+  EXPECT_EQ(back.pixels[2], 1.0f);
+  EXPECT_EQ(back.pixels[3], 0.0f);
+}
+
+TEST_F(ImageIoTest, ExrRoundTripsFloatsExactly) {
+  for (int c = 1; c <= 4; ++c) {
+    Image image(6, 3, c);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+      image.pixels[i] = static_cast<float>(i) * 0.37f - 3.0f;
+    }
+    const fs::path p = path("values" + std::to_string(c) + ".EXR");
+    write_image(image, p);
+    expect_same(read_image(p), image, 0.0f);
+  }
+}
+
+TEST_F(ImageIoTest, NpyRoundTripsAndWritesNumpyHeader) {
+  for (int c : {1, 3}) {
+    Image image(4, 3, c);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+      image.pixels[i] = 0.1f * static_cast<float>(i);
+    const fs::path p = path(std::to_string(c) + "channels.npy");
+    write_image(image, p);
+    expect_same(read_image(p), image, 0.0f);
+
+    std::ifstream in(p, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    ASSERT_GE(bytes.size(), 10u);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+    const std::size_t header_length = static_cast<unsigned char>(bytes[8]) |
+                                      static_cast<std::size_t>(static_cast<unsigned char>(bytes[9]))
+                                          << 8;
+    EXPECT_EQ((10 + header_length) % 64, 0u);
+    EXPECT_EQ(bytes.size(), 10 + header_length + image.pixels.size() * 4);
+    const std::string header = bytes.substr(10, header_length);
+    EXPECT_NE(header.find("'descr': '<f4'"), std::string::npos) << header;
+    EXPECT_NE(header.find(c == 1 ? "'shape': (3, 4)" : "'shape': (3, 4, 3)"), std::string::npos)
+        << header;
+    EXPECT_EQ(header.back(), '\n');
+  }
+}
+
+std::string npy_bytes(const std::string& header, const std::string& data, char major = 1) {
+  std::string bytes("\x93NUMPY", 6);
+  bytes += major;
+  bytes += '\0';
+  bytes += static_cast<char>(header.size() & 0xff);
+  bytes += static_cast<char>(header.size() >> 8);
+  if (major != 1) bytes += std::string(2, '\0');
+  return bytes + header + data;
+}
+
+TEST_F(ImageIoTest, NpyReadsFloat64BigEndianAndVersion2) {
+  const double values[2] = {0.25, -2.0};
+  std::string data(reinterpret_cast<const char*>(values), sizeof values);
+  write_bytes(path("f8.npy"),
+              npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 2), }\n", data, 2));
+  Image image = read_image(path("f8.npy"));
+  EXPECT_EQ(image.width, 2);
+  EXPECT_EQ(image.height, 1);
+  EXPECT_EQ(image.pixels, (std::vector<float>{0.25f, -2.0f}));
+
+  const std::string big("\x3f\x80\x00\x00\xc0\x00\x00\x00", 8);  // 1.0f, -2.0f big-endian
+  write_bytes(path("be.npy"),
+              npy_bytes("{\"shape\":(2,1,1),\"fortran_order\":False,\"descr\":\">f4\"}", big));
+  image = read_image(path("be.npy"));
+  EXPECT_EQ(image.height, 2);
+  EXPECT_EQ(image.channels, 1);
+  EXPECT_EQ(image.pixels, (std::vector<float>{1.0f, -2.0f}));
+}
+
+TEST_F(ImageIoTest, MalformedNpyNamesFileAndProblem) {
+  const std::string four_floats(16, '\0');
+  const std::pair<std::string, std::string> cases[] = {
+      {"NOTNUMPY........", "magic"},
+      {npy_bytes("{'descr': '<i4', 'fortran_order': False, 'shape': (2, 2), }", four_floats),
+       "'<i4'"},
+      {npy_bytes("{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }", four_floats),
+       "Fortran"},
+      {npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }", four_floats),
+       "dimensions"},
+      {npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (3, 2), }", four_floats),
+       "truncated"},
+      {npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2) ", four_floats),
+       "header"},
+      {npy_bytes("{'descr': '<f4', 'shape': (2, 2), }", four_floats), "fortran_order"},
+  };
+  for (const auto& [bytes, problem] : cases) {
+    write_bytes(path("bad.npy"), bytes);
+    const std::string message = error_of([&] { read_image(path("bad.npy")); });
+    EXPECT_NE(message.find(path("bad.npy").string()), std::string::npos) << message;
+    EXPECT_NE(message.find(problem), std::string::npos) << message;
+  }
+}
+
+// A minimal uncompressed 16-bit greyscale TIFF, built by hand so the test needs no other writer.
+std::string tiff16(const std::vector<std::uint16_t>& pixels, std::uint16_t w, std::uint16_t h) {
+  std::string out("II*\0", 4);
+  auto u16 = [&](std::uint32_t v) {
+    out += static_cast<char>(v & 0xff);
+    out += static_cast<char>(v >> 8 & 0xff);
+  };
+  auto u32 = [&](std::uint32_t v) {
+    u16(v & 0xffff);
+    u16(v >> 16);
+  };
+  const std::uint32_t data_offset = 8, data_bytes = static_cast<std::uint32_t>(pixels.size() * 2);
+  u32(data_offset + data_bytes);  // IFD follows the pixel data
+  for (const std::uint16_t p : pixels) u16(p);
+  const std::uint32_t entries[][3] = {{256, 3, w}, {257, 3, h}, {258, 3, 16},
+                                      {259, 3, 1}, {262, 3, 1}, {273, 4, data_offset},
+                                      {277, 3, 1}, {278, 3, h}, {279, 4, data_bytes}};
+  u16(static_cast<std::uint32_t>(std::size(entries)));
+  for (const auto& e : entries) {
+    u16(e[0]);
+    u16(e[1]);
+    u32(1);
+    if (e[1] == 3) {
+      u16(e[2]);
+      u16(0);
+    } else {
+      u32(e[2]);
+    }
+  }
+  u32(0);
+  return out;
+}
+
+TEST_F(ImageIoTest, Tiff16BitIsScaledToUnitRange) {
+  write_bytes(path("grey.tif"), tiff16({0, 65535, 32768}, 3, 1));
+  const Image image = read_image(path("grey.tif"));
+  ASSERT_EQ(image.width, 3);
+  ASSERT_EQ(image.channels, 1);
+  EXPECT_NEAR(image.pixels[0], 0.0f, 1e-6f);
+  EXPECT_NEAR(image.pixels[1], 1.0f, 1e-6f);
+  EXPECT_NEAR(image.pixels[2], 32768.0f / 65535.0f, 1e-5f);
+}
+
+TEST_F(ImageIoTest, WriteErrorsNamePathAndLeaveNoFile) {
+  const Image image = quantized_ramp(2, 2, 1);
+  const std::pair<fs::path, std::string> cases[] = {
+      {path("out.bmp"), "unsupported extension '.bmp'"},
+      {path("out"), "no extension"},
+      {path("out.jpg"), "only .png, .exr and .npy"},
+      {path("missing_dir") / "out.png", "does not exist"},
+  };
+  for (const auto& [target, problem] : cases) {
+    const std::string message = error_of([&] { write_image(image, target); });
+    EXPECT_NE(message.find(target.string()), std::string::npos) << message;
+    EXPECT_NE(message.find(problem), std::string::npos) << message;
+  }
+  const std::string message =
+      error_of([&] { write_image(quantized_ramp(2, 2, 5), path("five.png")); });
+  EXPECT_NE(message.find("1 to 4 channels"), std::string::npos) << message;
+  EXPECT_EQ(file_count(), 0u);
+}
+
+TEST_F(ImageIoTest, OverwritesExistingFile) {
+  write_image(quantized_ramp(2, 2, 1), path("same.png"));
+  write_image(quantized_ramp(3, 1, 3), path("same.png"));
+  EXPECT_EQ(read_image(path("same.png")).width, 3);
+  EXPECT_EQ(file_count(), 1u);
+}
+
+TEST_F(ImageIoTest, ReadErrorsNameFileAndProblem) {
+  EXPECT_NE(error_of([&] {
+              read_image(path("absent.png"));
+            }).find(path("absent.png").string() + ": no such file"),
+            std::string::npos);
+  write_bytes(path("junk.png"), "this is not a PNG file");
+  const std::string junk = error_of([&] { read_image(path("junk.png")); });
+  EXPECT_NE(junk.find(path("junk.png").string() + ": cannot read image"), std::string::npos)
+      << junk;
+  EXPECT_EQ(junk.find('\n'), std::string::npos) << junk;
+  write_bytes(path("notes.txt"), "text");
+  EXPECT_NE(error_of([&] { read_image(path("notes.txt")); }).find("unsupported extension '.txt'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { read_image(dir_); }).find("is a directory"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace proctex::image

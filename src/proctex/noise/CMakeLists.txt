@@ -1,0 +1,20 @@
+add_library(proctex_noise
+  lattice.cpp
+  noise.cpp
+  noise_spec.cpp
+  range.cpp
+  sampling.cpp
+  kernels_generic.cpp
+  kernels_avx2.cpp
+  kernels_avx512.cpp)
+add_library(proctex::noise ALIAS proctex_noise)
+target_link_libraries(proctex_noise PUBLIC proctex::base proctex_options)
+# The same kernel source compiled per instruction set; chosen at run time (proctex::active_isa).
+set_source_files_properties(kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "${PROCTEX_ISA_FLAGS_avx2}")
+set_source_files_properties(kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PROCTEX_ISA_FLAGS_avx512}")
+
+if(PROCTEX_BUILD_TESTS)
+  proctex_add_test(NAME noise_test
+    SOURCES perlin_reference_test.cpp
+    LIBS proctex::noise)
+endif()

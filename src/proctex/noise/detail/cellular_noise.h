@@ -1,0 +1,146 @@
+#pragma once
+// Cellular noise (Worley, "A cellular texture basis function", SIGGRAPH 1996): one feature point
+// per lattice cell, jittered from the cell centre; F1 and F2 are the distances from p to the
+// nearest and second-nearest feature points.
+//
+// The kernel searches the (2R+1)^D cells around p. Feature points outside that block are at
+// least R + 0.5 - jitter/2 + (distance from p to its cell's nearest face) away in every metric,
+// so the answer is exact when the wanted distance is within that bound; `exact` reports whether
+// it is, and the caller repeats the rare inexact points with R = 2.
+#include <algorithm>
+#include <cmath>
+
+#include "proctex/noise/detail/basis_params.h"
+#include "proctex/noise/detail/lattice_math.h"
+#include "proctex/noise/detail/lattice_noise.h"
+
+namespace proctex::noise::detail {
+
+template <Metric M, int D>
+PROCTEX_KERNEL float metric_distance(const float* v) {
+  float r = 0.0f;
+#pragma GCC unroll 4
+  for (int a = 0; a < D; ++a) {
+    if constexpr (M == Metric::Euclidean) r += v[a] * v[a];
+    if constexpr (M == Metric::Manhattan) r += std::fabs(v[a]);
+    if constexpr (M == Metric::Chebyshev) r = std::max(r, std::fabs(v[a]));
+  }
+  return r;  // squared for Euclidean
+}
+
+// d(distance)/dp for the feature at offset v = feature - p with distance `dist`.
+template <Metric M, int D>
+PROCTEX_KERNEL void metric_gradient(const float* v, float dist, float* g) {
+  if constexpr (M == Metric::Euclidean) {
+    const float inv = dist > 0.0f ? -1.0f / dist : 0.0f;
+    for (int a = 0; a < D; ++a) g[a] = v[a] * inv;
+  } else if constexpr (M == Metric::Manhattan) {
+    for (int a = 0; a < D; ++a) g[a] = v[a] > 0.0f ? -1.0f : (v[a] < 0.0f ? 1.0f : 0.0f);
+  } else {
+    int arg = 0;
+    for (int a = 1; a < D; ++a) arg = std::fabs(v[a]) > std::fabs(v[arg]) ? a : arg;
+    for (int a = 0; a < D; ++a) {
+      g[a] = a != arg ? 0.0f : (v[a] > 0.0f ? -1.0f : (v[a] < 0.0f ? 1.0f : 0.0f));
+    }
+  }
+}
+
+PROCTEX_KERNEL std::int32_t wrap_cell(std::int32_t c, int offset, std::int32_t period, bool periodic) {
+  std::int32_t n = c + offset;
+  if (periodic) {
+    n %= period;
+    n = n < 0 ? n + period : n;
+  }
+  return n & 255;
+}
+
+template <int D, bool Grad, bool Periodic, Metric M, int R>
+PROCTEX_KERNEL float cellular_noise(const BasisParams& bp, const float* p, float* grad, bool* exact) {
+  std::int32_t c0[D], c1[D];
+  float f[D];
+  split_point<D, Periodic>(bp, p, c0, c1, f);
+  const Lattice& lattice = *bp.lattice;
+  const float jitter = bp.jitter;
+  constexpr int kSide = 2 * R + 1;
+  constexpr int kCells = D == 1 ? kSide
+                        : D == 2 ? kSide * kSide
+                        : D == 3 ? kSide * kSide * kSide
+                                 : kSide * kSide * kSide * kSide;
+  float best1 = 3.0e38f, best2 = 3.0e38f;
+  float v1[D], v2[D];
+  std::int32_t hash1 = 0;
+  for (int a = 0; a < D; ++a) v1[a] = v2[a] = 0.0f;
+  for (int index = 0; index < kCells; ++index) {
+    int rest = index;
+    std::int32_t c[D];
+    int offset[D];
+#pragma GCC unroll 4
+    for (int a = 0; a < D; ++a) {
+      offset[a] = rest % kSide - R;
+      rest /= kSide;
+      c[a] = Periodic ? wrap_cell(c0[a], offset[a], bp.period[a], true) : (c0[a] + offset[a]) & 255;
+    }
+    const std::int32_t h = hash_cell<D>(lattice, c);
+    float v[D];
+#pragma GCC unroll 4
+    for (int a = 0; a < D; ++a) {
+      const float centre = static_cast<float>(offset[a]) + 0.5f;
+      v[a] = centre + jitter * (lattice.feature[a][h] - 0.5f) - f[a];
+    }
+    const float dist = metric_distance<M, D>(v);
+    const bool nearest = dist < best1;
+    const bool second = dist < best2;
+#pragma GCC unroll 4
+    for (int a = 0; a < D; ++a) {
+      v2[a] = nearest ? v1[a] : (second ? v[a] : v2[a]);
+      v1[a] = nearest ? v[a] : v1[a];
+    }
+    best2 = nearest ? best1 : (second ? dist : best2);
+    best1 = nearest ? dist : best1;
+    hash1 = nearest ? h : hash1;
+  }
+  float f1 = best1, f2 = best2;
+  if constexpr (M == Metric::Euclidean) {
+    f1 = std::sqrt(best1);
+    f2 = std::sqrt(best2);
+  }
+  float face = 1.0f;
+  for (int a = 0; a < D; ++a) face = std::min(face, std::min(f[a], 1.0f - f[a]));
+  const float bound = static_cast<float>(R) + 0.5f - 0.5f * jitter + face;
+  const CellReturn mode = bp.cell;
+  const float needed = mode == CellReturn::F1 || mode == CellReturn::CellId ? f1 : f2;
+  *exact = needed <= bound;
+  if constexpr (Grad) {
+    float g1[D], g2[D];
+    metric_gradient<M, D>(v1, f1, g1);
+    metric_gradient<M, D>(v2, f2, g2);
+    for (int a = 0; a < D; ++a) {
+      grad[a] = mode == CellReturn::F1 ? g1[a]
+                : mode == CellReturn::F2 ? g2[a]
+                : mode == CellReturn::F2MinusF1 ? g2[a] - g1[a]
+                                                : 0.0f;
+    }
+  }
+  switch (mode) {
+    case CellReturn::F1:
+      return f1;
+    case CellReturn::F2:
+      return f2;
+    case CellReturn::F2MinusF1:
+      return f2 - f1;
+    case CellReturn::CellId:
+      return (lattice.value[hash1] + 1.0f) * 0.5f;
+  }
+  return f1;
+}
+
+// Exact cellular noise for one point: the 3^D search, widened to 5^D when needed.
+template <int D, bool Grad, bool Periodic, Metric M>
+PROCTEX_KERNEL float cellular_noise_exact(const BasisParams& bp, const float* p, float* grad) {
+  bool exact = true;
+  float n = cellular_noise<D, Grad, Periodic, M, 1>(bp, p, grad, &exact);
+  if (!exact) n = cellular_noise<D, Grad, Periodic, M, 2>(bp, p, grad, &exact);
+  return n;
+}
+
+}  // namespace proctex::noise::detail

@@ -1,0 +1,220 @@
+#pragma once
+// The batched kernels: the same arithmetic as evaluate_point.h, one operation over a block of up
+// to kBlock points at a time, in structure-of-arrays buffers the compiler can vectorise. This
+// header is compiled once per instruction set (kernels_*.cpp).
+#include <algorithm>
+#include <cstddef>
+
+#include "proctex/noise/detail/evaluate_point.h"
+
+namespace proctex::noise::detail {
+
+template <int D>
+struct Lanes {
+  float v[D][kBlock];
+};
+
+template <int D, bool Grad, class PointFn>
+PROCTEX_KERNEL void for_each_lane(std::size_t n, const Lanes<D>& in, float* __restrict out,
+                          Lanes<D>& grad, PointFn fn) {
+  for (std::size_t i = 0; i < n; ++i) {
+    float p[D], g[D];
+#pragma GCC unroll 4
+    for (int a = 0; a < D; ++a) p[a] = in.v[a][i];
+    out[i] = fn(p, g);
+    if constexpr (Grad) {
+#pragma GCC unroll 4
+      for (int a = 0; a < D; ++a) grad.v[a][i] = g[a];
+    }
+  }
+}
+
+template <int D, bool Grad, bool Periodic, Metric M>
+inline void cellular_block(const BasisParams& bp, std::size_t n, const Lanes<D>& in,
+                           float* __restrict out, Lanes<D>& grad) {
+  // Pass 1 searches 3^D cells for every lane; pass 2 redoes the rare lanes whose answer could
+  // lie further out, with the same code the scalar path uses.
+  int exact[kBlock];
+  for (std::size_t i = 0; i < n; ++i) {
+    float p[D], g[D];
+    for (int a = 0; a < D; ++a) p[a] = in.v[a][i];
+    bool ok = true;
+    out[i] = cellular_noise<D, Grad, Periodic, M, 1>(bp, p, g, &ok);
+    exact[i] = ok ? 1 : 0;
+    if constexpr (Grad) {
+      for (int a = 0; a < D; ++a) grad.v[a][i] = g[a];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (exact[i]) continue;
+    float p[D], g[D];
+    for (int a = 0; a < D; ++a) p[a] = in.v[a][i];
+    bool ok = true;
+    out[i] = cellular_noise<D, Grad, Periodic, M, 2>(bp, p, g, &ok);
+    if constexpr (Grad) {
+      for (int a = 0; a < D; ++a) grad.v[a][i] = g[a];
+    }
+  }
+}
+
+template <int D, bool Grad, bool Periodic>
+inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
+                              const Lanes<D>& in, float* __restrict out, Lanes<D>& grad) {
+  switch (basis) {
+    case Basis::White:
+      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+        return white_noise<D, Grad, Periodic>(bp, p, g);
+      });
+    case Basis::Value:
+      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+        return value_noise<D, Grad, Periodic, true>(bp, p, g);
+      });
+    case Basis::ValueLinear:
+      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+        return value_noise<D, Grad, Periodic, false>(bp, p, g);
+      });
+    case Basis::Gradient:
+      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+        return gradient_noise<D, Grad, Periodic>(bp, p, g);
+      });
+    case Basis::ValueGradient:
+      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+        return value_gradient_noise<D, Grad, Periodic>(bp, p, g);
+      });
+    case Basis::Simplex:
+      if constexpr (D >= 2 && !Periodic) {
+        return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+          return simplex_noise<D, Grad>(bp, p, g);
+        });
+      }
+      return;
+    case Basis::Cellular:
+      switch (bp.metric) {
+        case Metric::Euclidean:
+          return cellular_block<D, Grad, Periodic, Metric::Euclidean>(bp, n, in, out, grad);
+        case Metric::Manhattan:
+          return cellular_block<D, Grad, Periodic, Metric::Manhattan>(bp, n, in, out, grad);
+        case Metric::Chebyshev:
+          return cellular_block<D, Grad, Periodic, Metric::Chebyshev>(bp, n, in, out, grad);
+      }
+  }
+}
+
+template <int D, bool Grad>
+inline void basis_block(const BasisParams& bp, Basis basis, std::size_t n, const Lanes<D>& in,
+                        float* __restrict out, Lanes<D>& grad) {
+  if (bp.periodic) {
+    basis_block_fixed<D, Grad, true>(bp, basis, n, in, out, grad);
+  } else {
+    basis_block_fixed<D, Grad, false>(bp, basis, n, in, out, grad);
+  }
+}
+
+template <Fractal K, int D, bool Grad>
+inline void fractal_block(const NoiseImpl& impl, std::size_t n, const Lanes<D>& in,
+                          float* __restrict out, Lanes<D>& grad) {
+  float sum[kBlock], weight[kBlock];
+  Lanes<D> dsum, dweight, scaled, g;
+  float octave_value[kBlock];
+  for (std::size_t i = 0; i < n; ++i) {
+    sum[i] = 0.0f;
+    weight[i] = 1.0f;
+    for (int a = 0; a < D; ++a) dsum.v[a][i] = dweight.v[a][i] = 0.0f;
+  }
+  for (std::size_t k = 0; k < impl.octave.size(); ++k) {
+    const OctaveFactors o = impl.factors[k];
+    for (int a = 0; a < D; ++a) {
+      for (std::size_t i = 0; i < n; ++i) scaled.v[a][i] = in.v[a][i] * o.freq;
+    }
+    basis_block<D, Grad>(impl.octave[k], impl.spec.basis.basis, n, scaled, octave_value, g);
+    for (std::size_t i = 0; i < n; ++i) {
+      OctaveState<D> st;
+      st.sum = sum[i];
+      st.weight = weight[i];
+      float gi[D];
+      for (int a = 0; a < D; ++a) {
+        st.dsum[a] = dsum.v[a][i];
+        st.dweight[a] = dweight.v[a][i];
+        gi[a] = Grad ? g.v[a][i] : 0.0f;
+      }
+      octave_step<K, D, Grad>(o, octave_value[i], gi, st);
+      sum[i] = st.sum;
+      weight[i] = st.weight;
+      for (int a = 0; a < D; ++a) {
+        dsum.v[a][i] = st.dsum[a];
+        dweight.v[a][i] = st.dweight[a];
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = sum[i];
+    if constexpr (Grad) {
+      for (int a = 0; a < D; ++a) grad.v[a][i] = dsum.v[a][i];
+    }
+  }
+}
+
+template <int D, bool Grad>
+inline void unwarped_block(const NoiseImpl& impl, std::size_t n, const Lanes<D>& in,
+                           float* __restrict out, Lanes<D>& grad) {
+  switch (impl.spec.fractal.kind) {
+    case Fractal::None:
+      return basis_block<D, Grad>(impl.basis, impl.spec.basis.basis, n, in, out, grad);
+    case Fractal::Fbm:
+      return fractal_block<Fractal::Fbm, D, Grad>(impl, n, in, out, grad);
+    case Fractal::Turbulence:
+      return fractal_block<Fractal::Turbulence, D, Grad>(impl, n, in, out, grad);
+    case Fractal::Ridged:
+      return fractal_block<Fractal::Ridged, D, Grad>(impl, n, in, out, grad);
+    case Fractal::Hybrid:
+      return fractal_block<Fractal::Hybrid, D, Grad>(impl, n, in, out, grad);
+  }
+}
+
+template <int D, bool Grad>
+inline void evaluate_block(const NoiseImpl& impl, std::size_t n, const Lanes<D>& in,
+                           float* __restrict out, Lanes<D>& grad) {
+  if (!impl.warped) return unwarped_block<D, Grad>(impl, n, in, out, grad);
+  const float amplitude = impl.spec.warp.amplitude;
+  const float frequency = impl.spec.warp.frequency;
+  Lanes<D> wp, q, gq;
+  Lanes<D> gw[D];
+  for (int a = 0; a < D; ++a) {
+    for (std::size_t i = 0; i < n; ++i) wp.v[a][i] = in.v[a][i] * frequency;
+  }
+  float w[kBlock];
+  for (int a = 0; a < D; ++a) {
+    basis_block<D, Grad>(impl.warp[a], Basis::Gradient, n, wp, w, gw[a]);
+    for (std::size_t i = 0; i < n; ++i) q.v[a][i] = in.v[a][i] + amplitude * w[i];
+  }
+  unwarped_block<D, Grad>(impl, n, q, out, gq);
+  if constexpr (Grad) {
+    const float af = amplitude * frequency;
+    for (int b = 0; b < D; ++b) {
+      for (std::size_t i = 0; i < n; ++i) {
+        float s = gq.v[b][i];
+        for (int a = 0; a < D; ++a) s += gq.v[a][i] * (af * gw[a].v[b][i]);
+        grad.v[b][i] = s;
+      }
+    }
+  }
+}
+
+// Evaluates `count` points given as D coordinate arrays, block by block.
+template <int D>
+inline void evaluate_batch(const NoiseImpl& impl, std::size_t count, const float* const* coords,
+                           float* out, float* const* gradient) {
+  Lanes<D> in, grad;
+  for (std::size_t start = 0; start < count; start += kBlock) {
+    const std::size_t n = std::min(kBlock, count - start);
+    for (int a = 0; a < D; ++a) std::copy_n(coords[a] + start, n, in.v[a]);
+    if (gradient) {
+      evaluate_block<D, true>(impl, n, in, out + start, grad);
+      for (int a = 0; a < D; ++a) std::copy_n(grad.v[a], n, gradient[a] + start);
+    } else {
+      evaluate_block<D, false>(impl, n, in, out + start, grad);
+    }
+  }
+}
+
+}  // namespace proctex::noise::detail

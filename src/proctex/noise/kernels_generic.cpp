@@ -1,0 +1,3 @@
+// The batched noise kernels compiled for the generic instruction set (flags in CMakeLists.txt).
+#define PROCTEX_ISA_NAMESPACE isa_generic
+#include "proctex/noise/detail/kernels_isa.inc"

@@ -1,0 +1,53 @@
+#include "proctex/noise/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace proctex::noise {
+
+std::vector<float> sample_slice(const Noise& noise, const Slice& slice, int threads) {
+  const std::size_t w = static_cast<std::size_t>(slice.width);
+  const std::size_t count = w * static_cast<std::size_t>(slice.height);
+  std::vector<float> coords[4];
+  const int dims = noise.dims();
+  for (int a = 0; a < dims; ++a) coords[a].resize(count);
+  for (std::size_t j = 0; j < static_cast<std::size_t>(slice.height); ++j) {
+    // Coordinates in double so that a large origin keeps the pixel spacing.
+    const double y = slice.origin[1] +
+                     (static_cast<double>(slice.height - static_cast<int>(j)) - 0.5) * slice.step;
+    for (std::size_t i = 0; i < w; ++i) {
+      const std::size_t k = j * w + i;
+      coords[0][k] = static_cast<float>(slice.origin[0] + (static_cast<double>(i) + 0.5) * slice.step);
+      if (dims > 1) coords[1][k] = static_cast<float>(y);
+      if (dims > 2) coords[2][k] = static_cast<float>(slice.origin[2]);
+      if (dims > 3) coords[3][k] = static_cast<float>(slice.origin[3]);
+    }
+  }
+  const float* c[4] = {nullptr, nullptr, nullptr, nullptr};
+  for (int a = 0; a < dims; ++a) c[a] = coords[a].data();
+  std::vector<float> out(count);
+  noise.evaluate_parallel(count, c, out.data(), nullptr, threads);
+  return out;
+}
+
+ValueStats value_stats(const float* values, std::size_t count) {
+  ValueStats s;
+  if (count == 0) return s;
+  double sum = 0, sum2 = 0;
+  s.min = s.max = values[0];
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v = values[i];
+    s.min = std::min(s.min, v);
+    s.max = std::max(s.max, v);
+    sum += v;
+  }
+  s.mean = sum / static_cast<double>(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double d = values[i] - s.mean;
+    sum2 += d * d;
+  }
+  s.stddev = std::sqrt(sum2 / static_cast<double>(count));
+  return s;
+}
+
+}  // namespace proctex::noise

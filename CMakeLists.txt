@@ -12,7 +12,6 @@ option(PROCTEX_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and lib
 include(cmake/ProctexOptions.cmake)
 
 find_package(TBB REQUIRED)
-find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)

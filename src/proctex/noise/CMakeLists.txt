@@ -4,6 +4,8 @@ add_library(proctex_noise
   noise_spec.cpp
   range.cpp
   sampling.cpp
+  spline.cpp
+  building_blocks_batch.cpp
   kernels_generic.cpp
   kernels_avx2.cpp
   kernels_avx512.cpp)
@@ -16,5 +18,11 @@ set_source_files_properties(kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PRO
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME noise_test
     SOURCES perlin_reference_test.cpp
+    LIBS proctex::noise)
+endif()
+
+if(PROCTEX_BUILD_TESTS)
+  proctex_add_test(NAME noise_blocks_test
+    SOURCES building_blocks_test.cpp
     LIBS proctex::noise)
 endif()

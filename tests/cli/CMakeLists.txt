@@ -3,3 +3,5 @@
 add_test(NAME cli.spectrum
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spectrum_test.sh $<TARGET_FILE:proctex>)
 set_tests_properties(cli.spectrum PROPERTIES LABELS quick)
+add_test(NAME cli.noise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_test.sh $<TARGET_FILE:proctex>)
+set_tests_properties(cli.noise PROPERTIES LABELS quick)

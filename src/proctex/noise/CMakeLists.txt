@@ -18,7 +18,9 @@ set_source_files_properties(kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PRO
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME noise_test
     SOURCES perlin_reference_test.cpp
-    LIBS proctex::noise)
+      noise_lattice_test.cpp
+      noise_continuity_gradient_test.cpp
+    LIBS proctex::noise proctex::image)
 endif()
 
 if(PROCTEX_BUILD_TESTS)

@@ -15,6 +15,7 @@
 #include "proctex/noise/detail/lattice_noise.h"
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 template <Metric M, int D>
 PROCTEX_KERNEL float metric_distance(const float* v) {
@@ -143,4 +144,5 @@ PROCTEX_KERNEL float cellular_noise_exact(const BasisParams& bp, const float* p,
   return n;
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

@@ -7,6 +7,7 @@
 #include "proctex/noise/detail/lattice_math.h"
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 template <int D, bool Grad>
 PROCTEX_KERNEL float corner_gradient(std::int32_t h, const float* d, float* g);
@@ -108,4 +109,5 @@ PROCTEX_KERNEL float corner_gradient<4, true>(std::int32_t h, const float* d, fl
   return corner_gradient_4d<true>(h, d, g);
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

@@ -8,6 +8,7 @@
 #include "proctex/noise/detail/evaluate_point.h"
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 template <int D>
 struct Lanes {
@@ -217,4 +218,5 @@ inline void evaluate_batch(const NoiseImpl& impl, std::size_t count, const float
   }
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

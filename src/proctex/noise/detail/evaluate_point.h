@@ -8,6 +8,7 @@
 #include "proctex/noise/detail/simplex_noise.h"
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 template <int D, bool Grad, bool Periodic>
 inline float basis_point_fixed(const BasisParams& bp, Basis basis, const float* p, float* g) {
@@ -105,4 +106,5 @@ inline float evaluate_point(const NoiseImpl& impl, const float* p, float* grad) 
   return n;
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

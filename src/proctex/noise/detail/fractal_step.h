@@ -18,6 +18,16 @@
 
 namespace proctex::noise::detail {
 
+struct OctaveFactors {
+  float amp;     // gain^i
+  float freq;    // lacunarity^i
+  float weight;  // 1, or the partial octave's fraction
+  float offset;
+  float ridge_gain;
+};
+
+inline namespace PROCTEX_ISA_NAMESPACE {
+
 template <int D>
 struct OctaveState {
   float sum = 0.0f;
@@ -26,13 +36,7 @@ struct OctaveState {
   float dweight[D] = {};
 };
 
-struct OctaveFactors {
-  float amp;     // gain^i
-  float freq;    // lacunarity^i
-  float weight;  // 1, or the partial octave's fraction
-  float offset;
-  float ridge_gain;
-};
+
 
 PROCTEX_KERNEL float sign_of(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f); }
 
@@ -84,4 +88,5 @@ PROCTEX_KERNEL void octave_step(const OctaveFactors& o, float n, const float* g,
   }
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

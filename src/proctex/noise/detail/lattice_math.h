@@ -10,10 +10,18 @@
 
 #include "proctex/noise/lattice.h"
 
+// Every kernel is compiled once per instruction set (kernels_<isa>.cpp) and once for the scalar
+// reference; each build's inline functions live in their own inline namespace, so the linker
+// never merges an AVX-512 copy with a baseline one.
+#ifndef PROCTEX_ISA_NAMESPACE
+#define PROCTEX_ISA_NAMESPACE isa_reference
+#endif
+
 // Kernels must inline into the batched loops for those loops to vectorise.
 #define PROCTEX_KERNEL inline __attribute__((always_inline))
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 // floor() is exact, so every build agrees; with SSE4.1 and later it is one vector instruction.
 PROCTEX_KERNEL float lattice_floor(float x) { return __builtin_floorf(x); }
@@ -97,4 +105,5 @@ PROCTEX_KERNEL float reduce_corners(float* value, float (*corner_grad)[4], const
   return value[0];
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

@@ -6,6 +6,7 @@
 #include "proctex/noise/detail/lattice_math.h"
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 template <int D, bool Periodic>
 PROCTEX_KERNEL void split_point(const BasisParams& bp, const float* p, std::int32_t* c0, std::int32_t* c1,
@@ -113,4 +114,5 @@ PROCTEX_KERNEL float value_gradient_noise(const BasisParams& bp, const float* p,
   return (1.0f - w) * v + w * g;
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

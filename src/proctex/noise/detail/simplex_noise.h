@@ -10,6 +10,7 @@
 #include "proctex/noise/detail/lattice_math.h"
 
 namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
 
 // Skew F = (sqrt(D+1) - 1) / D and unskew G = (1 - 1/sqrt(D+1)) / D factors.
 inline constexpr float kSimplexSkew[5] = {0.0f, 0.0f, 0.36602540378443865f, 1.0f / 3.0f,
@@ -88,4 +89,5 @@ PROCTEX_KERNEL float simplex_noise(const BasisParams& bp, const float* p, float*
   return n * scale;
 }
 
+}  // namespace PROCTEX_ISA_NAMESPACE
 }  // namespace proctex::noise::detail

@@ -1,0 +1,313 @@
+// Continuity and the analytic gradient (Noise::evaluate(p, gradient)) of every continuous noise:
+// each basis except white noise and cellular cell ids (both piecewise constant), the fractal
+// sums over gradient and simplex noise, and domain warp.
+//
+// (a) Continuity: |n(q) - n(p)| <= L |q - p| for nearby p, q, with L a generous Lipschitz
+//     bound. Checked on random pairs (half of them straddling a lattice face, where the
+//     kernels switch cells) and along straight walks of 10^4 small steps, which cross many cell
+//     and simplex faces; a discontinuity shows as one step much larger than L * step.
+// (b) Gradient: each component against the central difference (n(p + h) - n(p - h)) / (2h),
+//     h = 1e-3. The difference has truncation error h^2/6 |n'''| and rounding error about
+//     eps |n| / h = 6e-5; both are far below the tolerance 2e-3 (1 + |g|) used here except where
+//     n''' is huge (near a cellular feature point, or in the top octaves of a fractal, whose
+//     third derivative grows as frequency^3), which is why fractals use 4.5 octaves. Noises with
+//     creases (cellular Voronoi boundaries, |n| in turbulence and ridged, the clamps in ridged
+//     and hybrid) have a derivative that jumps, and a difference that straddles a crease
+//     disagrees; those may fail at up to 1% of points, the smooth ones at none.
+//     Value-linear noise has kinks at every lattice face; its differences that straddle a face
+//     are skipped (the analytic gradient is the one-sided derivative of the cell) and it must
+//     agree everywhere else.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "proctex/noise/noise.h"
+
+namespace proctex::noise {
+namespace {
+
+struct Case {
+  std::string name;
+  NoiseSpec spec;
+  int dims = 2;
+  bool creased = false;         // the derivative jumps across creases: allow 1% FD failures
+  bool kinks_at_faces = false;  // value-linear: skip differences that straddle a lattice face
+  double lipschitz = 16.0;
+};
+
+// Generous Lipschitz bounds. The largest gradient norm measured over thousands of points is
+// about 3 for the bases (1D gradient noise, scaled by 2, reaches ~4.5), so 16 leaves a wide
+// margin; cellular distances have gradient norm 1 (Euclidean, Chebyshev) or sqrt(D)
+// (Manhattan), F2 - F1 twice that.
+constexpr double kBasisLipschitz = 16.0;
+
+// Sum of amp * freq over the octaves: the chain rule's factor for fBm and turbulence. Ridged
+// and hybrid multiply by weights and squares of at most ~2 each, covered by a factor of 8.
+double fractal_factor(const FractalSpec& f) {
+  double sum = 0, amp = 1, freq = 1;
+  for (int i = 0; i < static_cast<int>(std::ceil(f.octaves)); ++i) {
+    sum += amp * freq;
+    amp *= f.gain;
+    freq *= f.lacunarity;
+  }
+  const bool multifractal = f.kind == Fractal::Ridged || f.kind == Fractal::Hybrid;
+  return multifractal ? 8.0 * sum : sum;
+}
+
+std::string dims_name(int dims) { return std::to_string(dims) + "D"; }
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases;
+  auto add = [&](std::string name, NoiseSpec spec, int dims, bool creased, bool kinks = false) {
+    Case c{std::move(name), spec, dims, creased, kinks, kBasisLipschitz};
+    if (spec.fractal.kind != Fractal::None) c.lipschitz *= fractal_factor(spec.fractal);
+    if (spec.warp.amplitude != 0.0f) {
+      c.lipschitz *= 1.0 + spec.warp.amplitude * spec.warp.frequency * kBasisLipschitz;
+    }
+    cases.push_back(c);
+  };
+  const std::pair<Basis, const char*> smooth[] = {{Basis::Value, "Value"},
+                                                  {Basis::ValueLinear, "ValueLinear"},
+                                                  {Basis::Gradient, "Gradient"},
+                                                  {Basis::ValueGradient, "ValueGradient"},
+                                                  {Basis::Simplex, "Simplex"}};
+  for (const auto& [basis, name] : smooth) {
+    for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
+      NoiseSpec spec;
+      spec.basis.basis = basis;
+      spec.basis.seed = 3;
+      add(std::string(name) + dims_name(dims), spec, dims, false, basis == Basis::ValueLinear);
+    }
+  }
+  const std::pair<CellReturn, const char*> returns[] = {
+      {CellReturn::F1, "F1"}, {CellReturn::F2, "F2"}, {CellReturn::F2MinusF1, "F2MinusF1"}};
+  const std::pair<Metric, const char*> metrics[] = {{Metric::Euclidean, "Euclidean"},
+                                                    {Metric::Manhattan, "Manhattan"},
+                                                    {Metric::Chebyshev, "Chebyshev"}};
+  for (const auto& [cell, cell_name] : returns) {
+    for (const auto& [metric, metric_name] : metrics) {
+      for (int dims = 1; dims <= 4; ++dims) {
+        NoiseSpec spec;
+        spec.basis.basis = Basis::Cellular;
+        spec.basis.cell = cell;
+        spec.basis.metric = metric;
+        spec.basis.seed = 4;
+        add(std::string("Cellular") + cell_name + metric_name + dims_name(dims), spec, dims, true);
+      }
+    }
+  }
+  const std::pair<Fractal, const char*> fractals[] = {{Fractal::Fbm, "Fbm"},
+                                                      {Fractal::Turbulence, "Turbulence"},
+                                                      {Fractal::Ridged, "Ridged"},
+                                                      {Fractal::Hybrid, "Hybrid"}};
+  for (const auto& [kind, kind_name] : fractals) {
+    for (Basis basis : {Basis::Gradient, Basis::Simplex}) {
+      for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
+        NoiseSpec spec;
+        spec.basis.basis = basis;
+        spec.basis.seed = 5;
+        spec.fractal.kind = kind;
+        spec.fractal.octaves = 4.5f;  // a partial last octave has its own weight in the chain rule
+        add(std::string(kind_name) + (basis == Basis::Simplex ? "Simplex" : "Gradient") +
+                dims_name(dims),
+            spec, dims, kind != Fractal::Fbm);
+      }
+    }
+  }
+  // Domain warp, --warp amplitude 0.5 frequency 1: the chain rule through the warp field.
+  for (Basis basis : {Basis::Gradient, Basis::Simplex}) {
+    for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
+      NoiseSpec spec;
+      spec.basis.basis = basis;
+      spec.basis.seed = 6;
+      spec.warp = {0.5f, 1.0f};
+      add(std::string("Warp") + (basis == Basis::Simplex ? "Simplex" : "Gradient") +
+              dims_name(dims),
+          spec, dims, false);
+    }
+  }
+  NoiseSpec warped_fbm;
+  warped_fbm.fractal.kind = Fractal::Fbm;
+  warped_fbm.fractal.octaves = 4.5f;
+  warped_fbm.warp = {0.5f, 1.0f};
+  add("WarpFbmGradient3D", warped_fbm, 3, false);
+  return cases;
+}
+
+class ContinuityAndGradient : public testing::TestWithParam<Case> {};
+
+double norm(const double* v, int dims) {
+  double s = 0;
+  for (int a = 0; a < dims; ++a) s += v[a] * v[a];
+  return std::sqrt(s);
+}
+
+void random_direction(std::mt19937& rng, int dims, double* dir) {
+  std::normal_distribution<double> normal;
+  double n = 0;
+  do {
+    for (int a = 0; a < dims; ++a) dir[a] = normal(rng);
+    n = norm(dir, dims);
+  } while (n < 1e-3);
+  for (int a = 0; a < dims; ++a) dir[a] /= n;
+}
+
+// Distance between two float points, computed from the floats actually evaluated.
+double distance(const float* p, const float* q, int dims) {
+  double d[4];
+  for (int a = 0; a < dims; ++a) d[a] = static_cast<double>(q[a]) - p[a];
+  return norm(d, dims);
+}
+
+TEST_P(ContinuityAndGradient, IsLipschitzOnRandomPairs) {
+  const Case& c = GetParam();
+  const Noise noise(c.spec, c.dims);
+  std::mt19937 rng(101);
+  std::uniform_real_distribution<double> coord(-200.0, 200.0);
+  std::uniform_int_distribution<int> axis(0, c.dims - 1);
+  constexpr double kStep = 1e-3;
+  double worst_ratio = 0;
+  for (int i = 0; i < 4000; ++i) {
+    double p[4], dir[4];
+    for (int a = 0; a < c.dims; ++a) p[a] = coord(rng);
+    random_direction(rng, c.dims, dir);
+    // Every other pair straddles a lattice face: p and q lie on opposite sides of x_a = k.
+    if (i % 2 == 1) {
+      const int a = axis(rng);
+      p[a] = std::round(p[a]) - 0.5 * kStep * dir[a];
+    }
+    float pf[4], qf[4];
+    for (int a = 0; a < c.dims; ++a) {
+      pf[a] = static_cast<float>(p[a]);
+      qf[a] = static_cast<float>(p[a] + kStep * dir[a]);
+    }
+    const double d = distance(pf, qf, c.dims);
+    const double jump = std::fabs(static_cast<double>(noise.evaluate(qf)) - noise.evaluate(pf));
+    worst_ratio = std::max(worst_ratio, jump / d);
+    ASSERT_LE(jump, c.lipschitz * d) << "at point " << i << " (x = " << pf[0] << ")";
+  }
+  RecordProperty("largest_difference_quotient", std::to_string(worst_ratio));
+}
+
+TEST_P(ContinuityAndGradient, IsLipschitzAlongWalks) {
+  const Case& c = GetParam();
+  const Noise noise(c.spec, c.dims);
+  std::mt19937 rng(102);
+  std::uniform_real_distribution<double> coord(-100.0, 100.0);
+  constexpr int kSteps = 10000;
+  constexpr double kStep = 1e-3;  // 10 cells per walk: about 10 D lattice faces crossed
+  for (int walk = 0; walk < 3; ++walk) {
+    double start[4], dir[4];
+    for (int a = 0; a < c.dims; ++a) start[a] = coord(rng);
+    random_direction(rng, c.dims, dir);
+    std::vector<float> axis[4];
+    for (int a = 0; a < c.dims; ++a) {
+      axis[a].resize(kSteps);
+      for (int k = 0; k < kSteps; ++k) {
+        axis[a][static_cast<std::size_t>(k)] = static_cast<float>(start[a] + k * kStep * dir[a]);
+      }
+    }
+    const float* coords[4] = {};
+    for (int a = 0; a < c.dims; ++a) coords[a] = axis[a].data();
+    std::vector<float> values(kSteps);
+    noise.evaluate(kSteps, coords, values.data());
+    for (std::size_t k = 1; k < values.size(); ++k) {
+      float p[4], q[4];
+      for (int a = 0; a < c.dims; ++a) {
+        p[a] = axis[a][k - 1];
+        q[a] = axis[a][k];
+      }
+      const double jump = std::fabs(static_cast<double>(values[k]) - values[k - 1]);
+      ASSERT_LE(jump, c.lipschitz * distance(p, q, c.dims) + 1e-6)
+          << "walk " << walk << " step " << k << " at x = " << q[0];
+    }
+  }
+}
+
+TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
+  const Case& c = GetParam();
+  const Noise noise(c.spec, c.dims);
+  std::mt19937 rng(103);
+  std::uniform_real_distribution<float> coord(-50.0f, 50.0f);
+  constexpr float kH = 1e-3f;
+  constexpr int kPoints = 3000;
+  int failures = 0, skipped = 0;
+  double worst = 0;  // largest error / (1 + |g|) among the points that agree
+  double largest_gradient = 0;
+  for (int i = 0; i < kPoints; ++i) {
+    float p[4], g[4];
+    for (int a = 0; a < c.dims; ++a) p[a] = coord(rng);
+    const float value = noise.evaluate(p, g);
+    EXPECT_EQ(value, noise.evaluate(p));  // asking for the gradient does not change the value
+    double gd[4], err = 0;
+    bool straddles_face = false;
+    for (int a = 0; a < c.dims; ++a) gd[a] = g[a];
+    const double gnorm = norm(gd, c.dims);
+    largest_gradient = std::max(largest_gradient, gnorm);
+    for (int a = 0; a < c.dims; ++a) {
+      float hi[4], lo[4];
+      std::copy(p, p + 4, hi);
+      std::copy(p, p + 4, lo);
+      hi[a] = p[a] + kH;
+      lo[a] = p[a] - kH;
+      straddles_face |= std::floor(hi[a]) != std::floor(lo[a]);
+      // Divide by the step the floats really took, not by 2h.
+      const double fd = (static_cast<double>(noise.evaluate(hi)) - noise.evaluate(lo)) /
+                        (static_cast<double>(hi[a]) - lo[a]);
+      err = std::max(err, std::fabs(fd - gd[a]));
+    }
+    if (c.kinks_at_faces && straddles_face) {
+      ++skipped;
+      continue;
+    }
+    const double relative = err / (1.0 + gnorm);
+    if (relative > 2e-3) {
+      ++failures;
+      if (!c.creased) {
+        ADD_FAILURE() << "point " << i << ": error " << err << " with |g| = " << gnorm;
+      }
+    } else {
+      worst = std::max(worst, relative);
+    }
+  }
+  const int checked = kPoints - skipped;
+  EXPECT_LE(failures, checked / 100) << failures << " of " << checked << " points disagree";
+  EXPECT_LT(skipped, kPoints / 50);
+  std::printf("[ fd ] %-32s max rel err %.2e, failures %d/%d, max |g| %.2f\n", c.name.c_str(),
+              worst, failures, checked, largest_gradient);
+  RecordProperty("max_relative_error", std::to_string(worst));
+  RecordProperty("failures", failures);
+  RecordProperty("largest_gradient_norm", std::to_string(largest_gradient));
+}
+
+INSTANTIATE_TEST_SUITE_P(Noises, ContinuityAndGradient, testing::ValuesIn(all_cases()),
+                         [](const testing::TestParamInfo<Case>& param) { return param.param.name; });
+
+// White noise and cellular cell ids are piecewise constant: their gradient is 0 everywhere.
+TEST(PiecewiseConstantNoise, HasZeroGradient) {
+  std::mt19937 rng(104);
+  std::uniform_real_distribution<float> coord(-50.0f, 50.0f);
+  for (int dims = 1; dims <= 4; ++dims) {
+    NoiseSpec white, id;
+    white.basis.basis = Basis::White;
+    id.basis.basis = Basis::Cellular;
+    id.basis.cell = CellReturn::CellId;
+    for (const NoiseSpec& spec : {white, id}) {
+      const Noise noise(spec, dims);
+      for (int i = 0; i < 1000; ++i) {
+        float p[4], g[4] = {1, 1, 1, 1};
+        for (float& x : p) x = coord(rng);
+        noise.evaluate(p, g);
+        for (int a = 0; a < dims; ++a) ASSERT_EQ(g[a], 0.0f);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace proctex::noise

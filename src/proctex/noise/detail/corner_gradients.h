@@ -25,20 +25,20 @@ PROCTEX_KERNEL float corner_gradient<1, true>(std::int32_t h, const float* d, fl
   return (h & 8) ? -slope * d[0] : slope * d[0];
 }
 
-// 2D: eight unit vectors 45 degrees apart. The diagonal ones are (+-s, +-s), s = 1/sqrt(2).
+// 2D: eight unit vectors 45 degrees apart, k = h & 7 at angle 45k degrees. Bit 2 of k negates
+// (adds 180 degrees); m = k & 3 picks (1,0), (s,s), (0,1), (-s,s) with s = 1/sqrt(2). Written
+// with bit operations only, which vectorise (equality tests would become scalar bit tests).
 template <bool Grad>
 PROCTEX_KERNEL float corner_gradient_2d(std::int32_t h, const float* d, float* g) {
   constexpr float s = 0.70710678118654752f;
-  const int k = h & 7;
-  const bool diagonal = (k & 1) != 0;
-  // Axis directions for even k: 0:(1,0) 2:(0,1) 4:(-1,0) 6:(0,-1); diagonals for odd k:
-  // 1:(s,s) 3:(-s,s) 5:(-s,-s) 7:(s,-s).
-  const float ax = k == 0 ? 1.0f : (k == 4 ? -1.0f : 0.0f);
-  const float ay = k == 2 ? 1.0f : (k == 6 ? -1.0f : 0.0f);
-  const float dx = ((k == 1) | (k == 7)) ? s : -s;
-  const float dy = ((k == 1) | (k == 3)) ? s : -s;
-  const float gx = diagonal ? dx : ax;
-  const float gy = diagonal ? dy : ay;
+  const int m = h & 3;
+  const bool diagonal = (m & 1) != 0;
+  const float upper = static_cast<float>(m >> 1);  // m = 2 or 3
+  const float ax = diagonal ? ((m & 2) ? -s : s) : 1.0f - upper;
+  const float ay = diagonal ? s : upper;
+  const bool flip = (h & 4) != 0;
+  const float gx = flip ? -ax : ax;
+  const float gy = flip ? -ay : ay;
   if constexpr (Grad) {
     g[0] = gx;
     g[1] = gy;
@@ -89,14 +89,20 @@ PROCTEX_KERNEL float corner_gradient<3, true>(std::int32_t h, const float* d, fl
 template <bool Grad>
 PROCTEX_KERNEL float corner_gradient_4d(std::int32_t h, const float* d, float* g) {
   const int zero_axis = (h >> 3) & 3;
+  // Sign bits 0-2 go, in order, to the axes other than zero_axis. Constant shifts and selects
+  // only, so that the kernel vectorises.
+  const float s0 = (h & 1) ? -1.0f : 1.0f;
+  const float s1 = (h & 2) ? -1.0f : 1.0f;
+  const float s2 = (h & 4) ? -1.0f : 1.0f;
+  const float c[4] = {zero_axis == 0 ? 0.0f : s0,
+                      zero_axis == 0 ? s0 : (zero_axis == 1 ? 0.0f : s1),
+                      zero_axis <= 1 ? s1 : (zero_axis == 2 ? 0.0f : s2),
+                      zero_axis == 3 ? 0.0f : s2};
   float sum = 0.0f;
 #pragma GCC unroll 4
   for (int a = 0; a < 4; ++a) {
-    const int bit = a < zero_axis ? a : a - 1;
-    const float sign = ((h >> bit) & 1) ? -1.0f : 1.0f;
-    const float component = a == zero_axis ? 0.0f : sign;
-    if constexpr (Grad) g[a] = component;
-    sum += component * d[a];
+    if constexpr (Grad) g[a] = c[a];
+    sum += c[a] * d[a];
   }
   return sum;
 }

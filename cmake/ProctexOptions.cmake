@@ -13,5 +13,5 @@ target_include_directories(proctex_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 # Flags for the per-instruction-set kernel builds.
 set(PROCTEX_ISA_FLAGS_generic "")
 set(PROCTEX_ISA_FLAGS_avx2 -mavx2 -mfma -mbmi2 -mf16c -mprefer-vector-width=256)
-set(PROCTEX_ISA_FLAGS_avx512 -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx2 -mfma -mbmi2
+set(PROCTEX_ISA_FLAGS_avx512 -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx512vbmi -mavx2 -mfma -mbmi2
     -mprefer-vector-width=512)

@@ -1,5 +1,6 @@
 #pragma once
-// Run-time choice of the instruction set for batched kernels. The shipped build targets plain
+// Run-time choice of the instruction set for batched kernels (Avx512 means F, DQ, BW, VL and
+// VBMI: Ice Lake, Zen 4 and later). The shipped build targets plain
 // x86-64; AVX2 and AVX-512 kernels are separate objects chosen here.
 #include <string_view>
 

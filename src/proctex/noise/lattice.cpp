@@ -43,6 +43,7 @@ std::shared_ptr<const Lattice> build(std::uint32_t seed) {
     }
   }
   for (int i = 0; i < 512; ++i) lattice->perm[i] = p[i & 255];
+  for (int i = 0; i < 256; ++i) lattice->perm_bytes[i] = p[i];
   SplitMix64 rng(mix64(0x5eed0000ull + seed));
   for (float& v : lattice->value) v = 2.0f * rng.uniform() - 1.0f;
   for (auto& axis : lattice->feature) {

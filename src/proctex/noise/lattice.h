@@ -11,6 +11,8 @@ namespace proctex::noise {
 struct Lattice {
   // perm[i] = p[i & 255], doubled as in Perlin's reference so that perm[perm[i] + j] needs no mask.
   std::int32_t perm[512];
+  // The same permutation as bytes, for AVX-512 byte-permute look-ups (vpermi2b).
+  alignas(64) std::uint8_t perm_bytes[256];
   // Random values in [-1, 1], indexed by a lattice hash (0..255).
   float value[256];
   // Random offsets in [0, 1) per axis for cellular feature points, indexed by a lattice hash.

@@ -6,6 +6,9 @@
 #include <cstddef>
 
 #include "proctex/noise/detail/evaluate_point.h"
+#if defined(PROCTEX_ISA_AVX512)
+#include "proctex/noise/detail/gradient3_avx512.h"
+#endif
 
 namespace proctex::noise::detail {
 inline namespace PROCTEX_ISA_NAMESPACE {
@@ -16,9 +19,9 @@ struct Lanes {
 };
 
 template <int D, bool Grad, class PointFn>
-PROCTEX_KERNEL void for_each_lane(std::size_t n, const Lanes<D>& in, float* __restrict out,
-                          Lanes<D>& grad, PointFn fn) {
-  for (std::size_t i = 0; i < n; ++i) {
+PROCTEX_KERNEL void for_each_lane(std::size_t begin, std::size_t n, const Lanes<D>& in,
+                                  float* __restrict out, Lanes<D>& grad, PointFn fn) {
+  for (std::size_t i = begin; i < n; ++i) {
     float p[D], g[D];
 #pragma GCC unroll 4
     for (int a = 0; a < D; ++a) p[a] = in.v[a][i];
@@ -63,28 +66,35 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
                               const Lanes<D>& in, float* __restrict out, Lanes<D>& grad) {
   switch (basis) {
     case Basis::White:
-      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
         return white_noise<D, Grad, Periodic>(bp, p, g);
       });
     case Basis::Value:
-      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
         return value_noise<D, Grad, Periodic, true>(bp, p, g);
       });
     case Basis::ValueLinear:
-      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
         return value_noise<D, Grad, Periodic, false>(bp, p, g);
       });
-    case Basis::Gradient:
-      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+    case Basis::Gradient: {
+      std::size_t done = 0;
+#if defined(PROCTEX_ISA_AVX512)
+      if constexpr (D == 3 && !Grad && !Periodic) {
+        done = gradient3_avx512(bp, n, in.v[0], in.v[1], in.v[2], out);
+      }
+#endif
+      return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) {
         return gradient_noise<D, Grad, Periodic>(bp, p, g);
       });
+    }
     case Basis::ValueGradient:
-      return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
         return value_gradient_noise<D, Grad, Periodic>(bp, p, g);
       });
     case Basis::Simplex:
       if constexpr (D >= 2 && !Periodic) {
-        return for_each_lane<D, Grad>(n, in, out, grad, [&](const float* p, float* g) {
+        return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
           return simplex_noise<D, Grad>(bp, p, g);
         });
       }

@@ -20,6 +20,8 @@ if(PROCTEX_BUILD_TESTS)
     SOURCES perlin_reference_test.cpp
       noise_lattice_test.cpp
       noise_continuity_gradient_test.cpp
+      noise_fractal_test.cpp
+      noise_range_test.cpp
     LIBS proctex::noise proctex::image)
 endif()
 

@@ -23,8 +23,21 @@
 namespace proctex::noise::detail {
 inline namespace PROCTEX_ISA_NAMESPACE {
 
-// floor() is exact, so every build agrees; with SSE4.1 and later it is one vector instruction.
-PROCTEX_KERNEL float lattice_floor(float x) { return __builtin_floorf(x); }
+// floor(), exactly. With SSE4.1 and later it is one vector instruction; the x86-64 baseline
+// has none, so there it is built from round-to-nearest by adding and subtracting 2^23 (exact for
+// |x| < 2^23; larger floats are integers already), which vectorises with SSE2. Zero is returned
+// as is so that floor(-0) = -0 as in libm.
+PROCTEX_KERNEL float lattice_floor(float x) {
+#if defined(__SSE4_1__) || !defined(__x86_64__)
+  return __builtin_floorf(x);
+#else
+  const float magnitude = __builtin_fabsf(x);
+  const float shift = __builtin_copysignf(8388608.0f, x);
+  const float nearest = (x + shift) - shift;
+  const float down = nearest > x ? nearest - 1.0f : nearest;
+  return (magnitude < 8388608.0f) & (x != 0.0f) ? down : x;
+#endif
+}
 
 // The cell of x reduced modulo 256 (the permutation's period) and modulo `period` when periodic,
 // the next cell, and the fraction of x in the cell. Exact for every finite float: fl/256 and the

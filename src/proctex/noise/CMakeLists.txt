@@ -22,6 +22,8 @@ if(PROCTEX_BUILD_TESTS)
       noise_continuity_gradient_test.cpp
       noise_fractal_test.cpp
       noise_range_test.cpp
+      noise_batch_test.cpp
+      noise_periodic_test.cpp
     LIBS proctex::noise proctex::image)
 endif()
 

@@ -66,15 +66,15 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
                               const Lanes<D>& in, float* __restrict out, Lanes<D>& grad) {
   switch (basis) {
     case Basis::White:
-      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
         return white_noise<D, Grad, Periodic>(bp, p, g);
       });
     case Basis::Value:
-      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
         return value_noise<D, Grad, Periodic, true>(bp, p, g);
       });
     case Basis::ValueLinear:
-      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
         return value_noise<D, Grad, Periodic, false>(bp, p, g);
       });
     case Basis::Gradient: {
@@ -84,17 +84,17 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
         done = gradient3_avx512(bp, n, in.v[0], in.v[1], in.v[2], out);
       }
 #endif
-      return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
         return gradient_noise<D, Grad, Periodic>(bp, p, g);
       });
     }
     case Basis::ValueGradient:
-      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
+      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
         return value_gradient_noise<D, Grad, Periodic>(bp, p, g);
       });
     case Basis::Simplex:
       if constexpr (D >= 2 && !Periodic) {
-        return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) {
+        return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
           return simplex_noise<D, Grad>(bp, p, g);
         });
       }

@@ -19,6 +19,7 @@
 
 // Kernels must inline into the batched loops for those loops to vectorise.
 #define PROCTEX_KERNEL inline __attribute__((always_inline))
+#define PROCTEX_LAMBDA_KERNEL __attribute__((always_inline))
 
 namespace proctex::noise::detail {
 inline namespace PROCTEX_ISA_NAMESPACE {

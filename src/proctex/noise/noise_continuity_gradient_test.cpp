@@ -240,30 +240,31 @@ TEST_P(ContinuityAndGradient, IsLipschitzAlongWalks) {
   }
 }
 
-// The central difference of one axis at p, and the range of the analytic derivative over the
-// interval [p - h, p + h] the difference spans (sampled at 9 points).
-struct AxisCheck {
-  double fd, g_min, g_max;
-};
-
-AxisCheck check_axis(const Noise& noise, const float* p, int dims, int a, float h) {
-  float hi[4], lo[4], q[4], g[4];
+// The central difference of axis a at p, dividing by the step the floats really took.
+double central_difference(const Noise& noise, const float* p, int dims, int a, float h) {
+  float hi[4], lo[4];
   std::copy(p, p + dims, hi);
   std::copy(p, p + dims, lo);
-  std::copy(p, p + dims, q);
   hi[a] = p[a] + h;
   lo[a] = p[a] - h;
-  // Divide by the step the floats really took, not by 2h.
-  const double fd = (static_cast<double>(noise.evaluate(hi)) - noise.evaluate(lo)) /
-                    (static_cast<double>(hi[a]) - lo[a]);
+  return (static_cast<double>(noise.evaluate(hi)) - noise.evaluate(lo)) /
+         (static_cast<double>(hi[a]) - lo[a]);
+}
+
+// Whether `fd` lies within the range of the analytic derivative along axis a over
+// [p - h, p + h] (sampled at 9 points), widened by tol.
+bool within_derivative_range(const Noise& noise, const float* p, int dims, int a, float h,
+                             double fd, double tol) {
+  float q[4], g[4];
+  std::copy(p, p + dims, q);
   double g_min = 1e30, g_max = -1e30;
   for (int k = 0; k <= 8; ++k) {
-    q[a] = lo[a] + static_cast<float>(k) * 0.125f * (hi[a] - lo[a]);
+    q[a] = (p[a] - h) + static_cast<float>(k) * 0.25f * h;
     noise.evaluate(q, g);
     g_min = std::min(g_min, static_cast<double>(g[a]));
     g_max = std::max(g_max, static_cast<double>(g[a]));
   }
-  return {fd, g_min, g_max};
+  return fd >= g_min - tol && fd <= g_max + tol;
 }
 
 TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
@@ -289,8 +290,8 @@ TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
     double err = 0;
     for (int a = 0; a < c.dims; ++a) {
       straddles_face |= std::floor(p[a] + kH) != std::floor(p[a] - kH);
-      const AxisCheck x = check_axis(noise, p, c.dims, a, kH);
-      const double e = std::fabs(x.fd - gd[a]);
+      const double fd = central_difference(noise, p, c.dims, a, kH);
+      const double e = std::fabs(fd - gd[a]);
       err = std::max(err, e);
       if (e > tol) {
         bad = true;
@@ -298,7 +299,7 @@ TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
         // a crease, so the difference lies between the smallest and largest derivative there.
         // Near a crease those differ by the jump; a wrong gradient shows as a difference
         // outside the range.
-        explained &= x.fd >= x.g_min - tol && x.fd <= x.g_max + tol;
+        explained &= within_derivative_range(noise, p, c.dims, a, kH, fd, tol);
       }
     }
     if (c.kinks_at_faces && straddles_face) {

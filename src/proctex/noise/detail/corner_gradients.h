@@ -2,6 +2,7 @@
 // The pseudo-random gradient at a lattice corner, chosen by the corner's hash, dotted with the
 // offset d from the corner. Each returns g.d and, when Grad, writes g (the corner's contribution
 // to the noise's analytic gradient). All selections are arithmetic, so they vectorise.
+#include <bit>
 #include <cstdint>
 
 #include "proctex/noise/detail/lattice_math.h"
@@ -88,16 +89,19 @@ PROCTEX_KERNEL float corner_gradient<3, true>(std::int32_t h, const float* d, fl
 // 4D extension: bits 3-4 pick the zero axis, bits 0-2 the signs of the other three.
 template <bool Grad>
 PROCTEX_KERNEL float corner_gradient_4d(std::int32_t h, const float* d, float* g) {
-  const int zero_axis = (h >> 3) & 3;
-  // Sign bits 0-2 go, in order, to the axes other than zero_axis. Constant shifts and selects
-  // only, so that the kernel vectorises.
-  const float s0 = (h & 1) ? -1.0f : 1.0f;
-  const float s1 = (h & 2) ? -1.0f : 1.0f;
-  const float s2 = (h & 4) ? -1.0f : 1.0f;
-  const float c[4] = {zero_axis == 0 ? 0.0f : s0,
-                      zero_axis == 0 ? s0 : (zero_axis == 1 ? 0.0f : s1),
-                      zero_axis <= 1 ? s1 : (zero_axis == 2 ? 0.0f : s2),
-                      zero_axis == 3 ? 0.0f : s2};
+  // Bits 3-4 pick the zero axis z; sign bits 0-2 go, in order, to the other axes. Built from
+  // integer bit operations on the float's representation: compiler-visible comparisons here
+  // turn into a switch that blocks if-conversion and with it vectorisation.
+  const std::int32_t z = (h >> 3) & 3;
+  float c[4];
+#pragma GCC unroll 4
+  for (int a = 0; a < 4; ++a) {
+    const std::int32_t diff = z - a;
+    const std::int32_t nonzero = (diff | -diff) >> 31;  // -1 when a != z, else 0
+    const std::int32_t after = (diff >> 31) & 1;        // 1 when a > z
+    const std::int32_t sign = (h >> (a - after)) & 1;
+    c[a] = std::bit_cast<float>(((sign << 31) | 0x3f800000) & nonzero);  // +-1 or +0
+  }
   float sum = 0.0f;
 #pragma GCC unroll 4
   for (int a = 0; a < 4; ++a) {

@@ -55,66 +55,80 @@ PROCTEX_KERNEL std::int32_t wrap_cell(std::int32_t c, int offset, std::int32_t p
   return n & 255;
 }
 
-template <int D, bool Grad, bool Periodic, Metric M, int R>
-PROCTEX_KERNEL float cellular_noise(const BasisParams& bp, const float* p, float* grad, bool* exact) {
-  std::int32_t c0[D], c1[D];
-  float f[D];
-  split_point<D, Periodic>(bp, p, c0, c1, f);
-  const Lattice& lattice = *bp.lattice;
-  const float jitter = bp.jitter;
-  constexpr int kSide = 2 * R + 1;
-  constexpr int kCells = D == 1 ? kSide
-                        : D == 2 ? kSide * kSide
-                        : D == 3 ? kSide * kSide * kSide
-                                 : kSide * kSide * kSide * kSide;
+// The running search state of one point: the two smallest distances (squared for Euclidean),
+// the offsets to their feature points, and the nearest cell's hash.
+template <int D>
+struct CellSearch {
   float best1 = 3.0e38f, best2 = 3.0e38f;
-  float v1[D], v2[D];
+  float v1[D] = {}, v2[D] = {};
   std::int32_t hash1 = 0;
-  for (int a = 0; a < D; ++a) v1[a] = v2[a] = 0.0f;
-  for (int index = 0; index < kCells; ++index) {
-    int rest = index;
-    std::int32_t c[D];
-    int offset[D];
-#pragma GCC unroll 4
-    for (int a = 0; a < D; ++a) {
-      offset[a] = rest % kSide - R;
-      rest /= kSide;
-      c[a] = Periodic ? wrap_cell(c0[a], offset[a], bp.period[a], true) : (c0[a] + offset[a]) & 255;
-    }
-    const std::int32_t h = hash_cell<D>(lattice, c);
-    float v[D];
-#pragma GCC unroll 4
-    for (int a = 0; a < D; ++a) {
-      const float centre = static_cast<float>(offset[a]) + 0.5f;
-      v[a] = centre + jitter * (lattice.feature[a][h] - 0.5f) - f[a];
-    }
-    const float dist = metric_distance<M, D>(v);
-    const bool nearest = dist < best1;
-    const bool second = dist < best2;
-#pragma GCC unroll 4
-    for (int a = 0; a < D; ++a) {
-      v2[a] = nearest ? v1[a] : (second ? v[a] : v2[a]);
-      v1[a] = nearest ? v[a] : v1[a];
-    }
-    best2 = nearest ? best1 : (second ? dist : best2);
-    best1 = nearest ? dist : best1;
-    hash1 = nearest ? h : hash1;
+};
+
+template <int R, int D>
+inline constexpr int kSearchCells = D == 1 ? 2 * R + 1
+                                    : D == 2 ? (2 * R + 1) * (2 * R + 1)
+                                    : D == 3 ? (2 * R + 1) * (2 * R + 1) * (2 * R + 1)
+                                             : (2 * R + 1) * (2 * R + 1) * (2 * R + 1) * (2 * R + 1);
+
+// Cell offset number `index` of the (2R+1)^D block, axis 0 fastest.
+template <int R, int D>
+PROCTEX_KERNEL void search_offset(int index, int* offset) {
+  for (int a = 0; a < D; ++a) {
+    offset[a] = index % (2 * R + 1) - R;
+    index /= 2 * R + 1;
   }
-  float f1 = best1, f2 = best2;
+}
+
+// Visits the cell at `offset` from the point's cell c0 (fraction f) and updates the search.
+template <int D, bool Periodic, Metric M>
+PROCTEX_KERNEL void visit_cell(const BasisParams& bp, const std::int32_t* c0, const float* f,
+                               const int* offset, CellSearch<D>& s) {
+  const Lattice& lattice = *bp.lattice;
+  std::int32_t c[D];
+#pragma GCC unroll 4
+  for (int a = 0; a < D; ++a) {
+    c[a] = Periodic ? wrap_cell(c0[a], offset[a], bp.period[a], true) : (c0[a] + offset[a]) & 255;
+  }
+  const std::int32_t h = hash_cell<D>(lattice, c);
+  float v[D];
+#pragma GCC unroll 4
+  for (int a = 0; a < D; ++a) {
+    const float centre = static_cast<float>(offset[a]) + 0.5f;
+    v[a] = centre + bp.jitter * (lattice.feature[a][h] - 0.5f) - f[a];
+  }
+  const float dist = metric_distance<M, D>(v);
+  const bool nearest = dist < s.best1;
+  const bool second = dist < s.best2;
+#pragma GCC unroll 4
+  for (int a = 0; a < D; ++a) {
+    s.v2[a] = nearest ? s.v1[a] : (second ? v[a] : s.v2[a]);
+    s.v1[a] = nearest ? v[a] : s.v1[a];
+  }
+  s.best2 = nearest ? s.best1 : (second ? dist : s.best2);
+  s.best1 = nearest ? dist : s.best1;
+  s.hash1 = nearest ? h : s.hash1;
+}
+
+// The requested value (and gradient) from a finished search, and whether a (2R+1)^D search is
+// provably enough for it.
+template <int D, bool Grad, Metric M, int R>
+PROCTEX_KERNEL float finish_search(const BasisParams& bp, const float* f, const CellSearch<D>& s,
+                                   float* grad, bool* exact) {
+  float f1 = s.best1, f2 = s.best2;
   if constexpr (M == Metric::Euclidean) {
-    f1 = std::sqrt(best1);
-    f2 = std::sqrt(best2);
+    f1 = std::sqrt(s.best1);
+    f2 = std::sqrt(s.best2);
   }
   float face = 1.0f;
   for (int a = 0; a < D; ++a) face = std::min(face, std::min(f[a], 1.0f - f[a]));
-  const float bound = static_cast<float>(R) + 0.5f - 0.5f * jitter + face;
+  const float bound = static_cast<float>(R) + 0.5f - 0.5f * bp.jitter + face;
   const CellReturn mode = bp.cell;
-  const float needed = mode == CellReturn::F1 || mode == CellReturn::CellId ? f1 : f2;
+  const float needed = (mode == CellReturn::F1) | (mode == CellReturn::CellId) ? f1 : f2;
   *exact = needed <= bound;
   if constexpr (Grad) {
     float g1[D], g2[D];
-    metric_gradient<M, D>(v1, f1, g1);
-    metric_gradient<M, D>(v2, f2, g2);
+    metric_gradient<M, D>(s.v1, f1, g1);
+    metric_gradient<M, D>(s.v2, f2, g2);
     for (int a = 0; a < D; ++a) {
       grad[a] = mode == CellReturn::F1 ? g1[a]
                 : mode == CellReturn::F2 ? g2[a]
@@ -122,17 +136,25 @@ PROCTEX_KERNEL float cellular_noise(const BasisParams& bp, const float* p, float
                                                 : 0.0f;
     }
   }
-  switch (mode) {
-    case CellReturn::F1:
-      return f1;
-    case CellReturn::F2:
-      return f2;
-    case CellReturn::F2MinusF1:
-      return f2 - f1;
-    case CellReturn::CellId:
-      return (lattice.value[hash1] + 1.0f) * 0.5f;
+  const float id = (bp.lattice->value[s.hash1] + 1.0f) * 0.5f;
+  return mode == CellReturn::F1 ? f1
+         : mode == CellReturn::F2 ? f2
+         : mode == CellReturn::F2MinusF1 ? f2 - f1
+                                         : id;
+}
+
+template <int D, bool Grad, bool Periodic, Metric M, int R>
+PROCTEX_KERNEL float cellular_noise(const BasisParams& bp, const float* p, float* grad, bool* exact) {
+  std::int32_t c0[D], c1[D];
+  float f[D];
+  split_point<D, Periodic>(bp, p, c0, c1, f);
+  CellSearch<D> s;
+  for (int index = 0; index < kSearchCells<R, D>; ++index) {
+    int offset[D];
+    search_offset<R, D>(index, offset);
+    visit_cell<D, Periodic, M>(bp, c0, f, offset, s);
   }
-  return f1;
+  return finish_search<D, Grad, M, R>(bp, f, s, grad, exact);
 }
 
 // Exact cellular noise for one point: the 3^D search, widened to 5^D when needed.

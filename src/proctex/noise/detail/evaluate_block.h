@@ -36,14 +36,67 @@ PROCTEX_KERNEL void for_each_lane(std::size_t begin, std::size_t n, const Lanes<
 template <int D, bool Grad, bool Periodic, Metric M>
 inline void cellular_block(const BasisParams& bp, std::size_t n, const Lanes<D>& in,
                            float* __restrict out, Lanes<D>& grad) {
-  // Pass 1 searches 3^D cells for every lane; pass 2 redoes the rare lanes whose answer could
-  // lie further out, with the same code the scalar path uses.
+  // Pass 1 searches the 3^D cells around every lane, one cell offset at a time over all lanes
+  // (the lane loop vectorises); pass 2 finishes each lane; pass 3 redoes the rare lanes whose
+  // answer could lie further out, with the scalar path's own code.
+  std::int32_t cell[D][kBlock];
+  Lanes<D> frac, v1, v2;
+  float best1[kBlock], best2[kBlock];
+  std::int32_t hash1[kBlock];
   int exact[kBlock];
   for (std::size_t i = 0; i < n; ++i) {
-    float p[D], g[D];
+    float p[D], f[D];
+    std::int32_t c0[D], c1[D];
     for (int a = 0; a < D; ++a) p[a] = in.v[a][i];
+    split_point<D, Periodic>(bp, p, c0, c1, f);
+    const CellSearch<D> s;
+    for (int a = 0; a < D; ++a) {
+      cell[a][i] = c0[a];
+      frac.v[a][i] = f[a];
+      v1.v[a][i] = s.v1[a];
+      v2.v[a][i] = s.v2[a];
+    }
+    best1[i] = s.best1;
+    best2[i] = s.best2;
+    hash1[i] = s.hash1;
+  }
+  auto load = [&](std::size_t i, CellSearch<D>& s, std::int32_t* c0, float* f)
+                  PROCTEX_LAMBDA_KERNEL {
+    for (int a = 0; a < D; ++a) {
+      c0[a] = cell[a][i];
+      f[a] = frac.v[a][i];
+      s.v1[a] = v1.v[a][i];
+      s.v2[a] = v2.v[a][i];
+    }
+    s.best1 = best1[i];
+    s.best2 = best2[i];
+    s.hash1 = hash1[i];
+  };
+  for (int index = 0; index < kSearchCells<1, D>; ++index) {
+    int offset[D];
+    search_offset<1, D>(index, offset);
+    for (std::size_t i = 0; i < n; ++i) {
+      CellSearch<D> s;
+      std::int32_t c0[D];
+      float f[D];
+      load(i, s, c0, f);
+      visit_cell<D, Periodic, M>(bp, c0, f, offset, s);
+      for (int a = 0; a < D; ++a) {
+        v1.v[a][i] = s.v1[a];
+        v2.v[a][i] = s.v2[a];
+      }
+      best1[i] = s.best1;
+      best2[i] = s.best2;
+      hash1[i] = s.hash1;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    CellSearch<D> s;
+    std::int32_t c0[D];
+    float f[D], g[D];
+    load(i, s, c0, f);
     bool ok = true;
-    out[i] = cellular_noise<D, Grad, Periodic, M, 1>(bp, p, g, &ok);
+    out[i] = finish_search<D, Grad, M, 1>(bp, f, s, g, &ok);
     exact[i] = ok ? 1 : 0;
     if constexpr (Grad) {
       for (int a = 0; a < D; ++a) grad.v[a][i] = g[a];

@@ -27,8 +27,8 @@ void validate(const NoiseSpec& spec, int dims) {
   if (dims < 1 || dims > 4) invalid("dims " + std::to_string(dims) + ": must be 1, 2, 3 or 4");
   const bool periodic = b.period[0] || b.period[1] || b.period[2] || b.period[3];
   if (b.basis == Basis::Simplex && dims < 2) invalid("simplex noise needs 2 to 4 dimensions");
-  if (b.basis == Basis::Simplex && periodic) {
-    invalid("periodic (tileable) simplex noise is not supported; use gradient or value noise");
+  if (b.basis == Basis::Simplex && periodic && dims == 4) {
+    invalid("periodic (tileable) simplex noise is 2D or 3D only");
   }
   for (int a = 0; a < 4; ++a) {
     if (b.period[a] < 0 || b.period[a] > (1 << 20)) {
@@ -74,6 +74,15 @@ BasisParams make_basis(const BasisSpec& b, const Lattice* lattice, int dims) {
   for (int a = 0; a < 4; ++a) {
     // An axis without a period wraps at the permutation's 256, exactly as non-periodic noise.
     bp.period[a] = (a < dims && b.period[a] > 0) ? b.period[a] : 256;
+  }
+  for (int a = 0; a < 3; ++a) {
+    // Simplex lattice periods must be multiples of 3 (simplex_periodic.h); an axis without a
+    // period gets 768, a multiple of both 3 and the permutation's 256.
+    const std::int32_t want = (a < dims && b.period[a] > 0) ? b.period[a] : 0;
+    const std::int32_t cells =
+        want ? std::max(3, 3 * static_cast<std::int32_t>(std::lround(want / 3.0))) : 768;
+    bp.simplex_period[a] = cells;
+    bp.simplex_scale[a] = want ? static_cast<float>(cells) / static_cast<float>(want) : 1.0f;
   }
   bp.gradient_weight = b.gradient_weight;
   bp.cell = b.cell;

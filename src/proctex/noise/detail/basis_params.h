@@ -11,6 +11,10 @@ struct BasisParams {
   const Lattice* lattice = nullptr;
   std::int32_t period[4] = {0, 0, 0, 0};
   bool periodic = false;
+  // Periodic simplex noise (simplex_periodic.h): lattice periods, multiples of 3, and the factor
+  // that maps the requested period onto them.
+  std::int32_t simplex_period[3] = {768, 768, 768};
+  float simplex_scale[3] = {1.0f, 1.0f, 1.0f};
   float gradient_weight = 0.5f;
   CellReturn cell = CellReturn::F1;
   Metric metric = Metric::Euclidean;

@@ -151,6 +151,11 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
           return simplex_noise<D, Grad>(bp, p, g);
         });
       }
+      if constexpr ((D == 2 || D == 3) && Periodic) {
+        return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
+          return simplex_periodic<D, Grad>(bp, p, g);
+        });
+      }
       return;
     case Basis::Cellular:
       switch (bp.metric) {

@@ -6,6 +6,7 @@
 #include "proctex/noise/detail/lattice_noise.h"
 #include "proctex/noise/detail/noise_impl.h"
 #include "proctex/noise/detail/simplex_noise.h"
+#include "proctex/noise/detail/simplex_periodic.h"
 
 namespace proctex::noise::detail {
 inline namespace PROCTEX_ISA_NAMESPACE {
@@ -25,6 +26,7 @@ inline float basis_point_fixed(const BasisParams& bp, Basis basis, const float* 
       return value_gradient_noise<D, Grad, Periodic>(bp, p, g);
     case Basis::Simplex:
       if constexpr (D >= 2 && !Periodic) return simplex_noise<D, Grad>(bp, p, g);
+      if constexpr ((D == 2 || D == 3) && Periodic) return simplex_periodic<D, Grad>(bp, p, g);
       return 0.0f;  // rejected when the Noise is compiled
     case Basis::Cellular:
       switch (bp.metric) {

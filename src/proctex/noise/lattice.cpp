@@ -44,8 +44,16 @@ std::shared_ptr<const Lattice> build(std::uint32_t seed) {
   }
   for (int i = 0; i < 512; ++i) lattice->perm[i] = p[i & 255];
   for (int i = 0; i < 256; ++i) lattice->perm_bytes[i] = p[i];
+  // Lattice values: the 256 stratified levels -1 + (2k + 1) / 256, shuffled by the seed. Every
+  // seed's value and white noise then has mean exactly 0 over the table and spans [-1, 1]
+  // evenly, where independent uniform draws left seed-dependent biases of a few percent.
   SplitMix64 rng(mix64(0x5eed0000ull + seed));
-  for (float& v : lattice->value) v = 2.0f * rng.uniform() - 1.0f;
+  for (int k = 0; k < 256; ++k) {
+    lattice->value[k] = -1.0f + static_cast<float>(2 * k + 1) / 256.0f;
+  }
+  for (int i = 255; i > 0; --i) {
+    std::swap(lattice->value[i], lattice->value[rng.below(static_cast<std::uint32_t>(i + 1))]);
+  }
   for (auto& axis : lattice->feature) {
     for (float& f : axis) f = rng.uniform();
   }

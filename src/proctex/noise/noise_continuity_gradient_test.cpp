@@ -22,7 +22,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <ostream>
 #include <random>
 #include <string>
@@ -37,19 +36,21 @@ struct Case {
   std::string name;
   NoiseSpec spec;
   int dims = 2;
-  bool creased = false;         // the derivative jumps across creases: allow 1% FD failures
+  bool creased = false;         // the derivative jumps across creases (see the header)
   bool kinks_at_faces = false;  // value-linear: skip differences that straddle a lattice face
   double lipschitz = 16.0;
 };
 
-// Generous Lipschitz bounds. The largest gradient norm measured over thousands of points is
-// about 3 for the bases (1D gradient noise, scaled by 2, reaches ~4.5), so 16 leaves a wide
-// margin; cellular distances have gradient norm 1 (Euclidean, Chebyshev) or sqrt(D)
-// (Manhattan), F2 - F1 twice that.
+// Generous Lipschitz bounds, several times the largest difference quotients measured (4000
+// random pairs per case): 2.8 for the lattice bases, 6.8 for simplex noise, 1 to 4 for the
+// cellular distances (1 per distance in the Euclidean and Chebyshev metrics, up to sqrt(D) in
+// the Manhattan metric, twice that for F2 - F1); up to 21 for fBm and 28 for ridged noise over
+// simplex noise, 12 for warped simplex noise.
 constexpr double kBasisLipschitz = 16.0;
 
-// Sum of amp * freq over the octaves: the chain rule's factor for fBm and turbulence. Ridged
-// and hybrid multiply by weights and squares of at most ~2 each, covered by a factor of 8.
+// Sum of amp * freq over the octaves: the chain rule's factor for fBm and turbulence (4.6 for
+// the 4.5 octaves used). Ridged and hybrid also carry weights and squares; a factor of 4 covers
+// them (measured: ridged 28, against fBm's 21 over the same simplex basis).
 double fractal_factor(const FractalSpec& f) {
   double sum = 0, amp = 1, freq = 1;
   for (int i = 0; i < static_cast<int>(std::ceil(f.octaves)); ++i) {
@@ -58,7 +59,7 @@ double fractal_factor(const FractalSpec& f) {
     freq *= f.lacunarity;
   }
   const bool multifractal = f.kind == Fractal::Ridged || f.kind == Fractal::Hybrid;
-  return multifractal ? 8.0 * sum : sum;
+  return multifractal ? 4.0 * sum : sum;
 }
 
 std::string dims_name(int dims) { return std::to_string(dims) + "D"; }
@@ -69,7 +70,8 @@ std::vector<Case> all_cases() {
     Case c{std::move(name), spec, dims, creased, kinks, kBasisLipschitz};
     if (spec.fractal.kind != Fractal::None) c.lipschitz *= fractal_factor(spec.fractal);
     if (spec.warp.amplitude != 0.0f) {
-      c.lipschitz *= 1.0 + spec.warp.amplitude * spec.warp.frequency * kBasisLipschitz;
+      // Chain rule through q = p + A w(p F): |dq/dp| <= 1 + A F |grad w|, |grad w| < 4.
+      c.lipschitz *= 1.0 + spec.warp.amplitude * spec.warp.frequency * 4.0;
     }
     cases.push_back(c);
   };
@@ -85,6 +87,14 @@ std::vector<Case> all_cases() {
       spec.basis.seed = 3;
       add(std::string(name) + dims_name(dims), spec, dims, false, basis == Basis::ValueLinear);
     }
+  }
+  // Periodic simplex noise scales each axis by lattice period / requested period (6/5, 3/4,
+  // 6/7 here), which the gradient must carry.
+  for (int dims = 2; dims <= 3; ++dims) {
+    NoiseSpec spec;
+    spec.basis.basis = Basis::Simplex;
+    spec.basis.period = {5, 4, 7, 0};
+    add("SimplexPeriodic" + dims_name(dims), spec, dims, false);
   }
   const std::pair<CellReturn, const char*> returns[] = {
       {CellReturn::F1, "F1"}, {CellReturn::F2, "F2"}, {CellReturn::F2MinusF1, "F2MinusF1"}};
@@ -258,8 +268,10 @@ bool within_derivative_range(const Noise& noise, const float* p, int dims, int a
   float q[4], g[4];
   std::copy(p, p + dims, q);
   double g_min = 1e30, g_max = -1e30;
-  for (int k = 0; k <= 8; ++k) {
-    q[a] = (p[a] - h) + static_cast<float>(k) * 0.25f * h;
+  // Fine sampling: the second-nearest feature can change over a small part of the interval
+  // (in 4D many features are nearly equidistant), and a coarse grid would miss that segment.
+  for (int k = 0; k <= 256; ++k) {
+    q[a] = (p[a] - h) + static_cast<float>(k) * (h / 128.0f);
     noise.evaluate(q, g);
     g_min = std::min(g_min, static_cast<double>(g[a]));
     g_max = std::max(g_max, static_cast<double>(g[a]));
@@ -273,7 +285,7 @@ TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
   std::mt19937 rng(103);
   std::uniform_real_distribution<float> coord(-16.0f, 16.0f);
   constexpr int kPoints = 3000;
-  int disagree = 0, unexplained = 0, skipped = 0;
+  int disagree = 0, skipped = 0;
   double worst = 0;  // largest error / (1 + |g|) among the points that agree
   double largest_gradient = 0;
   for (int i = 0; i < kPoints; ++i) {
@@ -311,7 +323,6 @@ TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
       continue;
     }
     ++disagree;
-    unexplained += explained ? 0 : 1;
     if (!c.creased || !explained) {
       ADD_FAILURE() << "point " << i << " (x = " << p[0] << "): error " << err << " with |g| = "
                     << gnorm << (explained ? " at a crease" : "");
@@ -328,15 +339,15 @@ TEST_P(ContinuityAndGradient, AnalyticGradientMatchesCentralDifferences) {
     // straddle a jump of the derivative; this bound only catches a crease everywhere.
     EXPECT_LE(disagree, checked / 5) << disagree << " of " << checked << " points disagree";
   }
-  std::printf("[ fd ] %-32s max rel err %.2e, at creases %d/%d, max |g| %.2f\n",
-              c.name.c_str(), worst, disagree, checked, largest_gradient);
   RecordProperty("max_relative_error", std::to_string(worst));
   RecordProperty("points_at_creases", disagree);
   RecordProperty("largest_gradient_norm", std::to_string(largest_gradient));
 }
 
 INSTANTIATE_TEST_SUITE_P(Noises, ContinuityAndGradient, testing::ValuesIn(all_cases()),
-                         [](const testing::TestParamInfo<Case>& param) { return param.param.name; });
+                         [](const testing::TestParamInfo<Case>& param) {
+                           return param.param.name;
+                         });
 
 // White noise and cellular cell ids are piecewise constant: their gradient is 0 everywhere.
 TEST(PiecewiseConstantNoise, HasZeroGradient) {

@@ -35,7 +35,7 @@ struct BasisSpec {
   // Lattice period per axis, in cells; 0 means not periodic. Periodic noise f satisfies
   // f(p + period_a * e_a) = f(p). Supported for white, value, value-linear, gradient,
   // value-gradient and cellular noise in 1D-4D, and for simplex noise in 2D and 3D (there the
-  // period is exact but the lattice is scaled by at most 1.5x to a multiple of 3 cells per
+  // period is exact but the lattice is scaled by 0.75x to 1.5x (3x for a period of 1) to a multiple of 3 cells per
   // period, see detail/simplex_periodic.h).
   std::array<std::int32_t, 4> period{0, 0, 0, 0};
   float gradient_weight = 0.5f;  // ValueGradient only, in [0, 1]

@@ -46,13 +46,25 @@ PROCTEX_KERNEL void metric_gradient(const float* v, float dist, float* g) {
   }
 }
 
-PROCTEX_KERNEL std::int32_t wrap_cell(std::int32_t c, int offset, std::int32_t period, bool periodic) {
-  std::int32_t n = c + offset;
-  if (periodic) {
-    n %= period;
-    n = n < 0 ? n + period : n;
-  }
+// The permutation index of the cell `offset` cells from `c` (c in [0, period)), wrapped
+// modulo the period first, so that neighbours across the period's edge are the right cells.
+PROCTEX_KERNEL std::int32_t wrap_cell(std::int32_t c, int offset, std::int32_t period) {
+  std::int32_t n = (c + offset) % period;
+  n = n < 0 ? n + period : n;
   return n & 255;
+}
+
+// The cell of p for the cellular search: its permutation index, or its index within the
+// period when periodic (wrap_cell wraps and masks it per neighbour).
+template <int D, bool Periodic>
+PROCTEX_KERNEL void cellular_split(const BasisParams& bp, const float* p, std::int32_t* c0,
+                                   float* f) {
+#pragma GCC unroll 4
+  for (int a = 0; a < D; ++a) {
+    const AxisSplit s = Periodic ? split_axis_periodic(p[a], bp.period[a]) : split_axis(p[a]);
+    c0[a] = Periodic ? s.period_cell : s.cell;
+    f[a] = s.fraction;
+  }
 }
 
 // The running search state of one point: the two smallest distances (squared for Euclidean),
@@ -87,7 +99,7 @@ PROCTEX_KERNEL void visit_cell(const BasisParams& bp, const std::int32_t* c0, co
   std::int32_t c[D];
 #pragma GCC unroll 4
   for (int a = 0; a < D; ++a) {
-    c[a] = Periodic ? wrap_cell(c0[a], offset[a], bp.period[a], true) : (c0[a] + offset[a]) & 255;
+    c[a] = Periodic ? wrap_cell(c0[a], offset[a], bp.period[a]) : (c0[a] + offset[a]) & 255;
   }
   const std::int32_t h = hash_cell<D>(lattice, c);
   float v[D];
@@ -145,9 +157,9 @@ PROCTEX_KERNEL float finish_search(const BasisParams& bp, const float* f, const 
 
 template <int D, bool Grad, bool Periodic, Metric M, int R>
 PROCTEX_KERNEL float cellular_noise(const BasisParams& bp, const float* p, float* grad, bool* exact) {
-  std::int32_t c0[D], c1[D];
+  std::int32_t c0[D];
   float f[D];
-  split_point<D, Periodic>(bp, p, c0, c1, f);
+  cellular_split<D, Periodic>(bp, p, c0, f);
   CellSearch<D> s;
   for (int index = 0; index < kSearchCells<R, D>; ++index) {
     int offset[D];

@@ -46,9 +46,9 @@ inline void cellular_block(const BasisParams& bp, std::size_t n, const Lanes<D>&
   int exact[kBlock];
   for (std::size_t i = 0; i < n; ++i) {
     float p[D], f[D];
-    std::int32_t c0[D], c1[D];
+    std::int32_t c0[D];
     for (int a = 0; a < D; ++a) p[a] = in.v[a][i];
-    split_point<D, Periodic>(bp, p, c0, c1, f);
+    cellular_split<D, Periodic>(bp, p, c0, f);
     const CellSearch<D> s;
     for (int a = 0; a < D; ++a) {
       cell[a][i] = c0[a];

@@ -44,16 +44,17 @@ PROCTEX_KERNEL float lattice_floor(float x) {
 // the next cell, and the fraction of x in the cell. Exact for every finite float: fl/256 and the
 // product are exact, and the difference is an integer in [0, 256) that floats hold exactly.
 struct AxisSplit {
-  std::int32_t cell;   // in [0, 255] (and < period when periodic)
-  std::int32_t next;   // cell + 1, wrapped
+  std::int32_t cell;   // permutation index of the cell, in [0, 255]
+  std::int32_t next;   // permutation index of the next cell
   float fraction;      // x - floor(x), in [0, 1)
+  std::int32_t period_cell;  // the cell modulo the period, before masking (periodic only)
 };
 
 PROCTEX_KERNEL AxisSplit split_axis(float x) {
   const float fl = lattice_floor(x);
   const float reduced = fl - 256.0f * lattice_floor(fl * (1.0f / 256.0f));
   const std::int32_t cell = static_cast<std::int32_t>(reduced);
-  return {cell, (cell + 1) & 255, x - fl};
+  return {cell, (cell + 1) & 255, x - fl, cell};
 }
 
 // Periodic variant: the lattice repeats every `period` cells (period >= 1). Double precision
@@ -66,7 +67,7 @@ PROCTEX_KERNEL AxisSplit split_axis_periodic(float x, std::int32_t period) {
   qf = qf > q ? qf - 1.0 : qf;
   const std::int32_t cell = static_cast<std::int32_t>(static_cast<double>(fl) - p * qf);
   const std::int32_t next = cell + 1 == period ? 0 : cell + 1;
-  return {cell & 255, next & 255, x - fl};
+  return {cell & 255, next & 255, x - fl, cell};
 }
 
 // Perlin's hash of a lattice point: perm[perm[perm[x] + y] + z] ..., axes in order x, y, z, w.

@@ -4,7 +4,7 @@
 // vector is (4P/3, P/3, P/3) in skewed coordinates), so the noise repeats if each lattice point
 // is hashed by its position modulo the period box: 6 x its unskewed coordinates (integers, as
 // G = 1/6) reduced modulo 6P. A requested period Q becomes the lattice period P = 3 round(Q/3)
-// by scaling that axis by P/Q (at most 1.5x, exact period Q). 2D periodic simplex noise is the
+// by scaling that axis by P/Q (within [0.75, 1.5], or 3 for Q = 1; the period stays exactly Q). 2D periodic simplex noise is the
 // z = 0 slice of the 3D one. The arithmetic follows simplex_noise<3> (simplex_noise.h).
 #include <algorithm>
 #include <cstdint>

@@ -5,3 +5,5 @@ add_test(NAME cli.spectrum
 set_tests_properties(cli.spectrum PROPERTIES LABELS quick)
 add_test(NAME cli.noise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_test.sh $<TARGET_FILE:proctex>)
 set_tests_properties(cli.noise PROPERTIES LABELS quick)
+add_test(NAME architecture.includes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-includes)
+set_tests_properties(architecture.includes PROPERTIES LABELS quick)

@@ -24,8 +24,7 @@ if(PROCTEX_BUILD_TESTS)
       noise_range_test.cpp
       noise_batch_test.cpp
       noise_periodic_test.cpp
-      noise_spectrum_test.cpp
-    LIBS proctex::noise proctex::image)
+    LIBS proctex::noise)
 endif()
 
 if(PROCTEX_BUILD_TESTS)

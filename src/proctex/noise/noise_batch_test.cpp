@@ -18,36 +18,27 @@
 
 #include "proctex/base/cpu.h"
 #include "proctex/noise/noise.h"
+#include "proctex/noise/noise_test_cases.h"
 
 namespace proctex::noise {
 namespace {
 
-struct Case {
-  std::string name;
-  NoiseSpec spec;
-  int dims = 2;
-};
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
-
-std::string dims_name(int dims) { return std::to_string(dims) + "D"; }
+using test_cases::Case;
+using test_cases::dims_name;
+using test_cases::name_of;
 
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
-  const std::pair<Basis, const char*> bases[] = {{Basis::White, "White"},
-                                                 {Basis::Value, "Value"},
-                                                 {Basis::ValueLinear, "ValueLinear"},
-                                                 {Basis::Gradient, "Gradient"},
-                                                 {Basis::ValueGradient, "ValueGradient"}};
   const std::array<std::int32_t, 4> period{3, 5, 300, 7};  // odd, and beyond the 256 wrap
-  for (const auto& [basis, name] : bases) {
+  for (Basis basis : {Basis::White, Basis::Value, Basis::ValueLinear, Basis::Gradient,
+                      Basis::ValueGradient}) {
     for (int dims = 1; dims <= 4; ++dims) {
       for (bool periodic : {false, true}) {
         NoiseSpec spec;
         spec.basis.basis = basis;
         spec.basis.seed = 21;
         if (periodic) spec.basis.period = period;
-        cases.push_back({std::string(name) + dims_name(dims) + (periodic ? "Periodic" : ""),
+        cases.push_back({name_of(basis) + dims_name(dims) + (periodic ? "Periodic" : ""),
                          spec, dims});
       }
     }
@@ -65,35 +56,22 @@ std::vector<Case> all_cases() {
   }
   // Seed 0 3D gradient noise is the reference noise; batches of it get their own fast paths.
   cases.push_back({"Gradient3DSeed0", NoiseSpec{}, 3});
-  const std::pair<CellReturn, const char*> returns[] = {{CellReturn::F1, "F1"},
-                                                        {CellReturn::F2, "F2"},
-                                                        {CellReturn::F2MinusF1, "F2MinusF1"},
-                                                        {CellReturn::CellId, "CellId"}};
-  const std::pair<Metric, const char*> metrics[] = {{Metric::Euclidean, "Euclidean"},
-                                                    {Metric::Manhattan, "Manhattan"},
-                                                    {Metric::Chebyshev, "Chebyshev"}};
-  for (const auto& [cell, cell_name] : returns) {
-    for (const auto& [metric, metric_name] : metrics) {
+  for (CellReturn cell : test_cases::kCellReturns) {
+    for (Metric metric : test_cases::kMetrics) {
       for (int dims = 1; dims <= 4; ++dims) {
         for (bool periodic : {false, true}) {
-          NoiseSpec spec;
-          spec.basis.basis = Basis::Cellular;
-          spec.basis.cell = cell;
-          spec.basis.metric = metric;
+          NoiseSpec spec = test_cases::cellular_spec(cell, metric);
           spec.basis.jitter = dims == 2 ? 0.7f : 1.0f;
           if (periodic) spec.basis.period = period;
-          cases.push_back({std::string("Cellular") + cell_name + metric_name + dims_name(dims) +
+          cases.push_back({test_cases::cellular_case_name(cell, metric, dims) +
                                (periodic ? "Periodic" : ""),
                            spec, dims});
         }
       }
     }
   }
-  const std::pair<Fractal, const char*> kinds[] = {{Fractal::Fbm, "Fbm"},
-                                                   {Fractal::Turbulence, "Turbulence"},
-                                                   {Fractal::Ridged, "Ridged"},
-                                                   {Fractal::Hybrid, "Hybrid"}};
-  for (const auto& [kind, kind_name] : kinds) {
+  for (Fractal kind : test_cases::kFractalKinds) {
+    const char* kind_name = name_of(kind);
     for (Basis basis : {Basis::Gradient, Basis::Value, Basis::Simplex, Basis::Cellular}) {
       for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
         NoiseSpec spec;

@@ -28,14 +28,15 @@
 #include <vector>
 
 #include "proctex/noise/noise.h"
+#include "proctex/noise/noise_test_cases.h"
 
 namespace proctex::noise {
 namespace {
 
-struct Case {
-  std::string name;
-  NoiseSpec spec;
-  int dims = 2;
+using test_cases::dims_name;
+using test_cases::name_of;
+
+struct Case : test_cases::Case {
   bool creased = false;         // the derivative jumps across creases (see the header)
   bool kinks_at_faces = false;  // value-linear: skip differences that straddle a lattice face
   double lipschitz = 16.0;
@@ -62,8 +63,6 @@ double fractal_factor(const FractalSpec& f) {
   return multifractal ? 4.0 * sum : sum;
 }
 
-std::string dims_name(int dims) { return std::to_string(dims) + "D"; }
-
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
   auto add = [&](std::string name, NoiseSpec spec, int dims, bool creased, bool kinks = false) {
@@ -75,17 +74,13 @@ std::vector<Case> all_cases() {
     }
     cases.push_back(c);
   };
-  const std::pair<Basis, const char*> smooth[] = {{Basis::Value, "Value"},
-                                                  {Basis::ValueLinear, "ValueLinear"},
-                                                  {Basis::Gradient, "Gradient"},
-                                                  {Basis::ValueGradient, "ValueGradient"},
-                                                  {Basis::Simplex, "Simplex"}};
-  for (const auto& [basis, name] : smooth) {
+  for (Basis basis :
+       {Basis::Value, Basis::ValueLinear, Basis::Gradient, Basis::ValueGradient, Basis::Simplex}) {
     for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
       NoiseSpec spec;
       spec.basis.basis = basis;
       spec.basis.seed = 3;
-      add(std::string(name) + dims_name(dims), spec, dims, false, basis == Basis::ValueLinear);
+      add(name_of(basis) + dims_name(dims), spec, dims, false, basis == Basis::ValueLinear);
     }
   }
   // Periodic simplex noise scales each axis by lattice period / requested period (6/5, 3/4,
@@ -96,28 +91,17 @@ std::vector<Case> all_cases() {
     spec.basis.period = {5, 4, 7, 0};
     add("SimplexPeriodic" + dims_name(dims), spec, dims, false);
   }
-  const std::pair<CellReturn, const char*> returns[] = {
-      {CellReturn::F1, "F1"}, {CellReturn::F2, "F2"}, {CellReturn::F2MinusF1, "F2MinusF1"}};
-  const std::pair<Metric, const char*> metrics[] = {{Metric::Euclidean, "Euclidean"},
-                                                    {Metric::Manhattan, "Manhattan"},
-                                                    {Metric::Chebyshev, "Chebyshev"}};
-  for (const auto& [cell, cell_name] : returns) {
-    for (const auto& [metric, metric_name] : metrics) {
+  // Cell ids are piecewise constant (PiecewiseConstantNoise below).
+  for (CellReturn cell : {CellReturn::F1, CellReturn::F2, CellReturn::F2MinusF1}) {
+    for (Metric metric : test_cases::kMetrics) {
       for (int dims = 1; dims <= 4; ++dims) {
-        NoiseSpec spec;
-        spec.basis.basis = Basis::Cellular;
-        spec.basis.cell = cell;
-        spec.basis.metric = metric;
+        NoiseSpec spec = test_cases::cellular_spec(cell, metric);
         spec.basis.seed = 4;
-        add(std::string("Cellular") + cell_name + metric_name + dims_name(dims), spec, dims, true);
+        add(test_cases::cellular_case_name(cell, metric, dims), spec, dims, true);
       }
     }
   }
-  const std::pair<Fractal, const char*> fractals[] = {{Fractal::Fbm, "Fbm"},
-                                                      {Fractal::Turbulence, "Turbulence"},
-                                                      {Fractal::Ridged, "Ridged"},
-                                                      {Fractal::Hybrid, "Hybrid"}};
-  for (const auto& [kind, kind_name] : fractals) {
+  for (Fractal kind : test_cases::kFractalKinds) {
     for (Basis basis : {Basis::Gradient, Basis::Simplex}) {
       for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
         NoiseSpec spec;
@@ -125,9 +109,8 @@ std::vector<Case> all_cases() {
         spec.basis.seed = 5;
         spec.fractal.kind = kind;
         spec.fractal.octaves = 4.5f;  // a partial last octave has its own weight in the chain rule
-        add(std::string(kind_name) + (basis == Basis::Simplex ? "Simplex" : "Gradient") +
-                dims_name(dims),
-            spec, dims, kind != Fractal::Fbm);
+        add(name_of(kind) + std::string(name_of(basis)) + dims_name(dims), spec, dims,
+            kind != Fractal::Fbm);
       }
     }
   }
@@ -138,9 +121,7 @@ std::vector<Case> all_cases() {
       spec.basis.basis = basis;
       spec.basis.seed = 6;
       spec.warp = {0.5f, 1.0f};
-      add(std::string("Warp") + (basis == Basis::Simplex ? "Simplex" : "Gradient") +
-              dims_name(dims),
-          spec, dims, false);
+      add(std::string("Warp") + name_of(basis) + dims_name(dims), spec, dims, false);
     }
   }
   NoiseSpec warped_fbm;

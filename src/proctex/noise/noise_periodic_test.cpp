@@ -17,15 +17,16 @@
 
 #include "proctex/base/error.h"
 #include "proctex/noise/noise.h"
+#include "proctex/noise/noise_test_cases.h"
 #include "proctex/noise/sampling.h"
 
 namespace proctex::noise {
 namespace {
 
-struct Case {
-  std::string name;
-  NoiseSpec spec;
-  int dims = 2;
+using test_cases::dims_name;
+using test_cases::name_of;
+
+struct Case : test_cases::Case {
   bool exact = true;  // false for simplex noise, see below
 };
 
@@ -37,21 +38,15 @@ constexpr std::array<std::int32_t, 4> kPeriods[] = {{3, 4, 5, 7}, {1, 300, 2, 6}
 
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
-  const std::pair<Basis, const char*> bases[] = {{Basis::White, "White"},
-                                                 {Basis::Value, "Value"},
-                                                 {Basis::ValueLinear, "ValueLinear"},
-                                                 {Basis::Gradient, "Gradient"},
-                                                 {Basis::ValueGradient, "ValueGradient"},
-                                                 {Basis::Cellular, "Cellular"}};
-  for (const auto& [basis, name] : bases) {
+  for (Basis basis : {Basis::White, Basis::Value, Basis::ValueLinear, Basis::Gradient,
+                      Basis::ValueGradient, Basis::Cellular}) {
     for (int dims = 1; dims <= 4; ++dims) {
       for (std::size_t set = 0; set < std::size(kPeriods); ++set) {
         NoiseSpec spec;
         spec.basis.basis = basis;
         spec.basis.seed = 17;
         spec.basis.period = kPeriods[set];
-        cases.push_back({std::string(name) + std::to_string(dims) + "DPeriods" +
-                             std::to_string(set),
+        cases.push_back({name_of(basis) + dims_name(dims) + "Periods" + std::to_string(set),
                          spec, dims});
       }
     }
@@ -69,17 +64,14 @@ std::vector<Case> all_cases() {
       spec.basis.basis = Basis::Simplex;
       spec.basis.seed = 18;
       spec.basis.period = kSimplexPeriods[set];
-      cases.push_back({"Simplex" + std::to_string(dims) + "DPeriods" + std::to_string(set),
+      cases.push_back({"Simplex" + dims_name(dims) + "Periods" + std::to_string(set),
                        spec, dims, false});
     }
   }
   // Cellular returns and metrics.
   for (CellReturn cell : {CellReturn::F2MinusF1, CellReturn::CellId}) {
     for (Metric metric : {Metric::Manhattan, Metric::Chebyshev}) {
-      NoiseSpec spec;
-      spec.basis.basis = Basis::Cellular;
-      spec.basis.cell = cell;
-      spec.basis.metric = metric;
+      NoiseSpec spec = test_cases::cellular_spec(cell, metric);
       spec.basis.period = kPeriods[0];
       cases.push_back({std::string("Cellular3D") + (cell == CellReturn::CellId ? "Id" : "F2F1") +
                            (metric == Metric::Manhattan ? "Manhattan" : "Chebyshev"),
@@ -88,11 +80,7 @@ std::vector<Case> all_cases() {
   }
   // Fractals with lacunarity 2: octave i has frequency 2^i and period P 2^i, so P still
   // repeats it. Fractional octaves included.
-  const std::pair<Fractal, const char*> kinds[] = {{Fractal::Fbm, "Fbm"},
-                                                   {Fractal::Turbulence, "Turbulence"},
-                                                   {Fractal::Ridged, "Ridged"},
-                                                   {Fractal::Hybrid, "Hybrid"}};
-  for (const auto& [kind, kind_name] : kinds) {
+  for (Fractal kind : test_cases::kFractalKinds) {
     for (Basis basis : {Basis::Gradient, Basis::Value, Basis::Cellular, Basis::Simplex}) {
       for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= (basis == Basis::Simplex ? 3 : 4);
            ++dims) {
@@ -100,9 +88,8 @@ std::vector<Case> all_cases() {
         spec.basis.basis = basis;
         spec.basis.period = kPeriods[0];
         spec.fractal = {kind, 4.5f, 2.0f};
-        cases.push_back({std::string(kind_name) + std::string(basis_name(basis)) +
-                             std::to_string(dims) + "D",
-                         spec, dims, basis != Basis::Simplex});
+        cases.push_back({name_of(kind) + std::string(basis_name(basis)) + dims_name(dims), spec,
+                         dims, basis != Basis::Simplex});
       }
     }
   }

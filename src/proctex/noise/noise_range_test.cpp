@@ -17,37 +17,29 @@
 
 #include "proctex/noise/lattice.h"
 #include "proctex/noise/noise.h"
+#include "proctex/noise/noise_test_cases.h"
 #include "proctex/noise/sampling.h"
 
 namespace proctex::noise {
 namespace {
 
-struct Case {
-  std::string name;
-  NoiseSpec spec;
-  int dims = 2;
-};
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+using test_cases::Case;
+using test_cases::dims_name;
+using test_cases::name_of;
 
 bool is_signed(Basis b) { return b != Basis::Cellular; }
 
 std::vector<Case> all_cases() {
-  const std::pair<Basis, const char*> bases[] = {
-      {Basis::White, "White"},       {Basis::Value, "Value"},
-      {Basis::ValueLinear, "ValueLinear"}, {Basis::Gradient, "Gradient"},
-      {Basis::ValueGradient, "ValueGradient"}, {Basis::Simplex, "Simplex"},
-      {Basis::Cellular, "Cellular"}};
   std::vector<Case> cases;
-  for (const auto& [basis, name] : bases) {
+  for (Basis basis : {Basis::White, Basis::Value, Basis::ValueLinear, Basis::Gradient,
+                      Basis::ValueGradient, Basis::Simplex, Basis::Cellular}) {
     for (int dims = basis == Basis::Simplex ? 2 : 1; dims <= 4; ++dims) {
       for (Fractal kind : {Fractal::None, Fractal::Fbm}) {
         NoiseSpec spec;
         spec.basis.basis = basis;
         spec.fractal.kind = kind;
         spec.fractal.octaves = 4.0f;
-        cases.push_back({std::string(name) + std::to_string(dims) + "D" +
-                             (kind == Fractal::Fbm ? "Fbm" : ""),
+        cases.push_back({name_of(basis) + dims_name(dims) + (kind == Fractal::Fbm ? "Fbm" : ""),
                          spec, dims});
       }
     }
@@ -58,24 +50,12 @@ std::vector<Case> all_cases() {
 // Cellular returns and metrics, and the other fractal kinds, for the range check only.
 std::vector<Case> extra_cases() {
   std::vector<Case> cases;
-  const std::pair<CellReturn, const char*> returns[] = {{CellReturn::F1, "F1"},
-                                                        {CellReturn::F2, "F2"},
-                                                        {CellReturn::F2MinusF1, "F2MinusF1"},
-                                                        {CellReturn::CellId, "CellId"}};
-  const std::pair<Metric, const char*> metrics[] = {{Metric::Euclidean, "Euclidean"},
-                                                    {Metric::Manhattan, "Manhattan"},
-                                                    {Metric::Chebyshev, "Chebyshev"}};
-  for (const auto& [cell, cell_name] : returns) {
-    for (const auto& [metric, metric_name] : metrics) {
+  for (CellReturn cell : test_cases::kCellReturns) {
+    for (Metric metric : test_cases::kMetrics) {
       for (int dims = 1; dims <= 4; ++dims) {
-        NoiseSpec spec;
-        spec.basis.basis = Basis::Cellular;
-        spec.basis.cell = cell;
-        spec.basis.metric = metric;
+        NoiseSpec spec = test_cases::cellular_spec(cell, metric);
         spec.basis.jitter = dims == 3 ? 0.6f : 1.0f;
-        cases.push_back({std::string("Cellular") + cell_name + metric_name +
-                             std::to_string(dims) + "D",
-                         spec, dims});
+        cases.push_back({test_cases::cellular_case_name(cell, metric, dims), spec, dims});
       }
     }
   }
@@ -83,21 +63,17 @@ std::vector<Case> extra_cases() {
     NoiseSpec spec;
     spec.basis.basis = Basis::Simplex;
     spec.basis.period = {5, 4, 7, 0};
-    cases.push_back({"SimplexPeriodic" + std::to_string(dims) + "D", spec, dims});
+    cases.push_back({"SimplexPeriodic" + dims_name(dims), spec, dims});
   }
-  const std::pair<Fractal, const char*> kinds[] = {{Fractal::Turbulence, "Turbulence"},
-                                                   {Fractal::Ridged, "Ridged"},
-                                                   {Fractal::Hybrid, "Hybrid"}};
-  for (const auto& [kind, kind_name] : kinds) {
+  for (Fractal kind : {Fractal::Turbulence, Fractal::Ridged, Fractal::Hybrid}) {
     for (Basis basis : {Basis::Gradient, Basis::Simplex, Basis::Value, Basis::Cellular}) {
       for (int dims = 2; dims <= 4; ++dims) {
         NoiseSpec spec;
         spec.basis.basis = basis;
         spec.fractal.kind = kind;
         spec.fractal.octaves = 4.5f;
-        cases.push_back({std::string(kind_name) + std::string(basis_name(basis)) +
-                             std::to_string(dims) + "D",
-                         spec, dims});
+        cases.push_back(
+            {name_of(kind) + std::string(basis_name(basis)) + dims_name(dims), spec, dims});
       }
     }
   }

@@ -188,7 +188,7 @@ void run(const NoiseArgs& a) {
     nlohmann::json j = {{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"stddev", s.stddev}};
     if (dims > 1) {
       // Spectrum in cycles per pixel, reported in cycles per noise-space unit.
-      const auto st = image::spectrum_stats(image::power_spectrum(img));
+      const auto st = image::spectrum_stats(image::power_spectrum(img, 0, image::Window::Hann));
       j["peak_frequency"] = st.peak_frequency / slice.step;
       j["bandwidth"] = st.bandwidth / slice.step;
       j["frequency_unit"] = "cycles per noise-space unit";

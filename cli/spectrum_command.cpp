@@ -18,12 +18,16 @@ struct SpectrumArgs {
   std::string input;
   std::string output;
   bool json = false;
+  bool no_window = false;
 };
 
 void run_spectrum(const SpectrumArgs& args) {
   const image::Image source = image::read_image(args.input);
   // Colour images are analysed by luminance, so the figure shows what the eye sees as detail.
-  const image::PowerSpectrum spectrum = image::power_spectrum(image::luminance(source));
+  // A Hann window by default: otherwise the jump between opposite edges of an image that does
+  // not tile paints a bright cross through the spectrum.
+  const image::PowerSpectrum spectrum = image::power_spectrum(
+      image::luminance(source), 0, args.no_window ? image::Window::None : image::Window::Hann);
   image::write_image(image::spectrum_figure(spectrum), args.output);
   if (args.json) {
     const image::SpectrumStats stats = image::spectrum_stats(spectrum);
@@ -46,6 +50,8 @@ void add_spectrum_command(CLI::App& app) {
       ->required();
   command->add_flag("--json", args->json,
                     "Also print {\"peak_frequency\", \"bandwidth\"} in cycles per pixel");
+  command->add_flag("--no-window", args->no_window,
+                    "Transform the image as it is (for tiles), without the Hann window");
   command->callback([args] { run_spectrum(*args); });
 }
 

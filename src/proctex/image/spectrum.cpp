@@ -10,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "proctex/base/error.h"
 
@@ -66,7 +67,7 @@ double non_dc_energy(const PowerSpectrum& spectrum) {
 
 }  // namespace
 
-PowerSpectrum power_spectrum(const Image& image, int channel) {
+PowerSpectrum power_spectrum(const Image& image, int channel, Window window) {
   if (image.width <= 0 || image.height <= 0) {
     throw UserError("power spectrum: image is empty");
   }
@@ -89,13 +90,44 @@ PowerSpectrum power_spectrum(const Image& image, int channel) {
     for (int x = 0; x < w; ++x) mean += image.at(x, y, channel);
   }
   mean /= static_cast<double>(n);
+  auto hann = [](int i, int size) {
+    const double s = std::sin(std::numbers::pi * (i + 0.5) / size);
+    return s * s;
+  };
+  std::vector<double> wx(static_cast<std::size_t>(w), 1.0), wy(static_cast<std::size_t>(h), 1.0);
+  double mean_square = 1.0;
+  if (window == Window::Hann) {
+    double sx = 0, sy = 0;
+    for (std::size_t x = 0; x < wx.size(); ++x) {
+      wx[x] = hann(static_cast<int>(x), w);
+      sx += wx[x] * wx[x];
+    }
+    for (std::size_t y = 0; y < wy.size(); ++y) {
+      wy[y] = hann(static_cast<int>(y), h);
+      sy += wy[y] * wy[y];
+    }
+    mean_square = (sx / w) * (sy / h);
+    // The level c that leaves (image - c) * window without a DC term: the window-weighted mean.
+    // The plain mean would leave the window's own low-frequency shape in the lowest bins.
+    double weighted = 0.0, weight = 0.0;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const double k = wx[static_cast<std::size_t>(x)] * wy[static_cast<std::size_t>(y)];
+        weighted += k * image.at(x, y, channel);
+        weight += k;
+      }
+    }
+    mean = weighted / weight;
+  }
   // Filled after planning: only FFTW_ESTIMATE promises not to touch the arrays while planning,
   // and filling afterwards does not depend on that.
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::size_t i =
           static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
-      in[i][0] = static_cast<float>(image.at(x, y, channel) - mean);
+      in[i][0] = static_cast<float>((image.at(x, y, channel) - mean) *
+                                    wx[static_cast<std::size_t>(x)] *
+                                    wy[static_cast<std::size_t>(y)]);
       in[i][1] = 0.0f;
     }
   }
@@ -109,7 +141,7 @@ PowerSpectrum power_spectrum(const Image& image, int channel) {
   spectrum.width = w;
   spectrum.height = h;
   spectrum.power.resize(n);
-  const double norm = 1.0 / (static_cast<double>(n) * static_cast<double>(n));
+  const double norm = 1.0 / (static_cast<double>(n) * static_cast<double>(n) * mean_square);
   for (int v = 0; v < h; ++v) {
     const int fy = ((v - h / 2) % h + h) % h;  // FFT row holding this frequency
     for (int u = 0; u < w; ++u) {

@@ -26,7 +26,12 @@ struct PowerSpectrum {
 };
 
 // Throws proctex::UserError for an empty image or a channel it does not have.
-PowerSpectrum power_spectrum(const Image& image, int channel = 0);
+// Hann: the image is multiplied by sin^2(pi (x + 0.5) / w) sin^2(pi (y + 0.5) / h) first (and
+// the power rescaled by the window's mean square), which removes the cross that the jump
+// between opposite edges of a non-tiling image adds to the spectrum.
+enum class Window { None, Hann };
+
+PowerSpectrum power_spectrum(const Image& image, int channel = 0, Window window = Window::None);
 
 // Mean power in `bins` (>= 2) rings spanning radial frequencies 0 to 0.5: ring i holds the
 // frequencies nearest to radial_bin_frequency(i, bins) = i * 0.5 / (bins - 1). Ring centres

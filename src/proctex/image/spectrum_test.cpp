@@ -121,6 +121,22 @@ TEST(EnergyFractionAbove, SeparatesLowAndHighFrequencies) {
   EXPECT_NEAR(energy_fraction_above(power_spectrum(white_noise(64, 64, 3)), 0.0), 1.0, 1e-12);
 }
 
+TEST(PowerSpectrum, HannWindowRemovesTheEdgeCross) {
+  // A sine of a non-whole number of periods does not tile: without a window the jump between
+  // the left and right edges spreads energy far from its frequency; with Hann almost none.
+  const Image img = sine(128, 128, 4.5 / 128, 0.0, 3.0f);
+  const double raw = energy_fraction_above(power_spectrum(img), 0.15);
+  const double windowed = energy_fraction_above(power_spectrum(img, 0, Window::Hann), 0.15);
+  EXPECT_GT(raw, 1e-4);  // measured 5.6e-4
+  EXPECT_LT(windowed, 1e-5);
+  // The peak stays at the sine's frequency, and the offset does not leak into the lowest bins.
+  EXPECT_NEAR(spectrum_stats(power_spectrum(img, 0, Window::Hann)).peak_frequency, 4.5 / 128,
+              0.5 / 128);
+  // The window's mean-square normalisation keeps the total power near the variance (0.5).
+  const PowerSpectrum hann = power_spectrum(img, 0, Window::Hann);
+  EXPECT_NEAR(std::accumulate(hann.power.begin(), hann.power.end(), 0.0), 0.5, 0.05);
+}
+
 TEST(PowerSpectrum, ConcurrentCallsAgree) {
   const Image image = white_noise(48, 40, 5);
   const PowerSpectrum reference = power_spectrum(image);

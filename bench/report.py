@@ -5,13 +5,17 @@ import sys
 runs = json.load(open(sys.argv[1]))["benchmarks"]
 rate = {}
 label = {}
+# Medians of the repetitions: this machine is shared, and the median resists the outliers.
 for r in runs:
-    rate[r["name"]] = r["Mpoints/s"]
-    label[r["name"]] = r.get("label", r["name"])
+    if r.get("aggregate_name", "median") != "median":
+        continue
+    name = r.get("run_name", r["name"])
+    rate[name] = r["Mpoints/s"]
+    label[name] = r.get("label", name)
 
 gcn = rate["BM_libnoise_GradientCoherentNoise3D"]
 perlin6 = rate["BM_libnoise_Perlin6"]
-print("| benchmark (one thread unless noted) | Mpoints/s | ratio |")
+print("| benchmark (one thread unless noted; median of 5) | Mpoints/s | ratio |")
 print("|---|---:|---|")
 print(f"| libnoise GradientCoherentNoise3D (quintic) | {gcn:.1f} | baseline |")
 print(f"| libnoise module::Perlin, 6 octaves | {perlin6:.2f} | baseline |")

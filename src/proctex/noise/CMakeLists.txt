@@ -16,7 +16,7 @@ set_source_files_properties(kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "${PROCT
 set_source_files_properties(kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PROCTEX_ISA_FLAGS_avx512}")
 
 if(PROCTEX_BUILD_TESTS)
-  proctex_add_test(NAME noise_test
+  proctex_add_test(NAME noise_test HAS_SLOW
     SOURCES perlin_reference_test.cpp
       noise_lattice_test.cpp
       noise_continuity_gradient_test.cpp

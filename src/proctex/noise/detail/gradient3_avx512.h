@@ -60,38 +60,24 @@ PROCTEX_KERNEL __m512 lerp16(__m512 t, __m512 a, __m512 b) {
   return _mm512_add_ps(a, _mm512_mul_ps(t, _mm512_sub_ps(b, a)));
 }
 
-// Perlin's gradient selection for one corner of 64 points, as bit masks computed once on the
-// byte hashes (h & 15 < 8: u is x; < 4: v is y; 12 or 14: v is x; bits 0 and 1: signs).
-struct CornerMasks {
-  __mmask64 u_is_x, v_is_y, v_is_x, neg_u, neg_v;
-  explicit CornerMasks(__m512i h)
-      : u_is_x(_mm512_testn_epi8_mask(h, _mm512_set1_epi8(8))),
-        v_is_y(_mm512_testn_epi8_mask(h, _mm512_set1_epi8(12))),
-        v_is_x(_mm512_cmpeq_epi8_mask(_mm512_and_si512(h, _mm512_set1_epi8(13)),
-                                      _mm512_set1_epi8(12))),
-        neg_u(_mm512_test_epi8_mask(h, _mm512_set1_epi8(1))),
-        neg_v(_mm512_test_epi8_mask(h, _mm512_set1_epi8(2))) {}
-};
-
-// corner_gradient_3d<false> for lanes 16G .. 16G+15: the same selections and the same
-// (exact) sign flips and one addition.
-template <int G>
-PROCTEX_KERNEL __m512 grad16(const CornerMasks& m, __m512 x, __m512 y, __m512 z) {
-  constexpr int shift = 16 * G;
-  const auto lanes = [](__mmask64 k) { return static_cast<__mmask16>(k >> shift); };
-  const __m512 u = _mm512_mask_blend_ps(lanes(m.u_is_x), y, x);
-  const __m512 v = _mm512_mask_blend_ps(lanes(m.v_is_y),
-                                        _mm512_mask_blend_ps(lanes(m.v_is_x), z, x), y);
+// corner_gradient_3d<false> for 16 lanes with hashes h (dwords): the same selections (h & 15
+// < 8: u is x; < 4: v is y; 12 or 14: v is x), the same exact sign flips and one addition.
+PROCTEX_KERNEL __m512 grad16(__m512i h, __m512 x, __m512 y, __m512 z) {
+  const __mmask16 u_is_x = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(8));
+  const __mmask16 v_is_y = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(12));
+  const __mmask16 v_is_x =
+      _mm512_cmpeq_epi32_mask(_mm512_and_si512(h, _mm512_set1_epi32(13)), _mm512_set1_epi32(12));
+  const __m512 u = _mm512_mask_blend_ps(u_is_x, y, x);
+  const __m512 v = _mm512_mask_blend_ps(v_is_y, _mm512_mask_blend_ps(v_is_x, z, x), y);
   const __m512 sign = _mm512_set1_ps(-0.0f);
-  const __m512 su = _mm512_mask_xor_ps(u, lanes(m.neg_u), u, sign);
-  const __m512 sv = _mm512_mask_xor_ps(v, lanes(m.neg_v), v, sign);
+  const __m512 su = _mm512_mask_xor_ps(u, _mm512_test_epi32_mask(h, _mm512_set1_epi32(1)), u, sign);
+  const __m512 sv = _mm512_mask_xor_ps(v, _mm512_test_epi32_mask(h, _mm512_set1_epi32(2)), v, sign);
   return _mm512_add_ps(su, sv);
 }
 
-// The float half for lanes 16G .. 16G+15 of a 64-point batch, from the corner masks.
+// The float half for lanes 16G .. 16G+15 of a 64-point batch, from the corner hashes H.
 template <int G>
-PROCTEX_KERNEL void gradient3_group(const __m512 (&f)[3][4], const CornerMasks (&masks)[8],
-                                    float* out) {
+PROCTEX_KERNEL void gradient3_group(const __m512 (&f)[3][4], const __m512i (&H)[8], float* out) {
   const __m512 unit = _mm512_set1_ps(1.0f);
   const __m512 fx = f[0][G], fy = f[1][G], fz = f[2][G];
   const __m512 gx = _mm512_sub_ps(fx, unit), gy = _mm512_sub_ps(fy, unit),
@@ -99,7 +85,8 @@ PROCTEX_KERNEL void gradient3_group(const __m512 (&f)[3][4], const CornerMasks (
   __m512 v[8];
 #pragma GCC unroll 8
   for (int k = 0; k < 8; ++k) {
-    v[k] = grad16<G>(masks[k], (k & 1) ? gx : fx, (k & 2) ? gy : fy, (k & 4) ? gz : fz);
+    const __m512i h = _mm512_cvtepu8_epi32(_mm512_extracti32x4_epi32(H[k], G));
+    v[k] = grad16(h, (k & 1) ? gx : fx, (k & 2) ? gy : fy, (k & 4) ? gz : fz);
   }
   const __m512 sx = fade16(fx), sy = fade16(fy), sz = fade16(fz);
   const __m512 x00 = lerp16(sx, v[0], v[1]), x10 = lerp16(sx, v[2], v[3]),
@@ -134,13 +121,10 @@ inline std::size_t gradient3_avx512(const BasisParams& bp, std::size_t n, const 
         H[i + 2 * j + 4] = perm(_mm512_add_epi8(B, Z1));
       }
     }
-    const CornerMasks masks[8] = {CornerMasks(H[0]), CornerMasks(H[1]), CornerMasks(H[2]),
-                                  CornerMasks(H[3]), CornerMasks(H[4]), CornerMasks(H[5]),
-                                  CornerMasks(H[6]), CornerMasks(H[7])};
-    gradient3_group<0>(f, masks, out + done);
-    gradient3_group<1>(f, masks, out + done);
-    gradient3_group<2>(f, masks, out + done);
-    gradient3_group<3>(f, masks, out + done);
+    gradient3_group<0>(f, H, out + done);
+    gradient3_group<1>(f, H, out + done);
+    gradient3_group<2>(f, H, out + done);
+    gradient3_group<3>(f, H, out + done);
   }
   return done;
 }

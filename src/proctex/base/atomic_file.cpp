@@ -15,8 +15,14 @@ namespace {
 
 fs::path temporary_beside(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
-  std::string name = "." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + "_" +
-                     std::to_string(counter++) + path.extension().string();
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "." + std::string.
+  std::string name(".");
+  name.append(path.stem().string());
+  name.append(".tmp");
+  name.append(std::to_string(::getpid()));
+  name.push_back('_');
+  name.append(std::to_string(counter++));
+  name.append(path.extension().string());
   return path.parent_path() / name;
 }
 

@@ -133,8 +133,9 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
     case Basis::Gradient: {
       std::size_t done = 0;
 #if defined(PROCTEX_ISA_AVX512)
-      if constexpr (D == 3 && !Grad && !Periodic) {
-        done = gradient3_avx512(bp, n, in.v[0], in.v[1], in.v[2], out);
+      if constexpr (D == 3 && !Periodic) {
+        float* g[3] = {grad.v[0], grad.v[1], grad.v[2]};
+        done = gradient3_avx512<Grad>(bp, n, in.v[0], in.v[1], in.v[2], out, g);
       }
 #endif
       return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {

@@ -56,48 +56,107 @@ PROCTEX_KERNEL __m512 fade16(__m512 t) {
   return _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(t, t), t), inner);
 }
 
+// fade_quintic_derivative: 30 t t (t (t - 2) + 1), in the same order.
+PROCTEX_KERNEL __m512 dfade16(__m512 t) {
+  const __m512 inner = _mm512_add_ps(_mm512_mul_ps(t, _mm512_sub_ps(t, _mm512_set1_ps(2.0f))),
+                                     _mm512_set1_ps(1.0f));
+  return _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(30.0f), t), t), inner);
+}
+
 PROCTEX_KERNEL __m512 lerp16(__m512 t, __m512 a, __m512 b) {
   return _mm512_add_ps(a, _mm512_mul_ps(t, _mm512_sub_ps(b, a)));
 }
 
-// corner_gradient_3d<false> for 16 lanes with hashes h (dwords): the same selections (h & 15
-// < 8: u is x; < 4: v is y; 12 or 14: v is x), the same exact sign flips and one addition.
-PROCTEX_KERNEL __m512 grad16(__m512i h, __m512 x, __m512 y, __m512 z) {
+// corner_gradient_3d for 16 lanes with hashes h (dwords): the same selections (h & 15 < 8: u is
+// x; < 4: v is y; 12 or 14: v is x), the same exact sign flips and one addition; with Grad, the
+// corner's gradient vector g as the reference builds it from +-1 and 0.
+template <bool Grad>
+PROCTEX_KERNEL __m512 grad16(__m512i h, __m512 x, __m512 y, __m512 z, __m512* g) {
   const __mmask16 u_is_x = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(8));
   const __mmask16 v_is_y = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(12));
   const __mmask16 v_is_x =
       _mm512_cmpeq_epi32_mask(_mm512_and_si512(h, _mm512_set1_epi32(13)), _mm512_set1_epi32(12));
+  const __mmask16 neg_u = _mm512_test_epi32_mask(h, _mm512_set1_epi32(1));
+  const __mmask16 neg_v = _mm512_test_epi32_mask(h, _mm512_set1_epi32(2));
   const __m512 u = _mm512_mask_blend_ps(u_is_x, y, x);
   const __m512 v = _mm512_mask_blend_ps(v_is_y, _mm512_mask_blend_ps(v_is_x, z, x), y);
   const __m512 sign = _mm512_set1_ps(-0.0f);
-  const __m512 su = _mm512_mask_xor_ps(u, _mm512_test_epi32_mask(h, _mm512_set1_epi32(1)), u, sign);
-  const __m512 sv = _mm512_mask_xor_ps(v, _mm512_test_epi32_mask(h, _mm512_set1_epi32(2)), v, sign);
+  const __m512 su = _mm512_mask_xor_ps(u, neg_u, u, sign);
+  const __m512 sv = _mm512_mask_xor_ps(v, neg_v, v, sign);
+  if constexpr (Grad) {
+    const __m512 one = _mm512_set1_ps(1.0f), minus = _mm512_set1_ps(-1.0f);
+    const __m512 gu = _mm512_mask_blend_ps(neg_u, one, minus);
+    const __m512 gv = _mm512_mask_blend_ps(neg_v, one, minus);
+    g[0] = _mm512_add_ps(_mm512_maskz_mov_ps(u_is_x, gu), _mm512_maskz_mov_ps(v_is_x, gv));
+    g[1] = _mm512_add_ps(_mm512_maskz_mov_ps(static_cast<__mmask16>(~u_is_x), gu),
+                         _mm512_maskz_mov_ps(v_is_y, gv));
+    g[2] = _mm512_maskz_mov_ps(static_cast<__mmask16>(~(v_is_y | v_is_x)), gv);
+  }
   return _mm512_add_ps(su, sv);
 }
 
+// One lerp step of reduce_corners<3, true> along axis A for the pair (lo, hi): the gradients
+// are lerped and, along A, gain the fade's derivative times the difference.
+template <int A>
+PROCTEX_KERNEL void lerp_with_gradient(__m512 s, __m512 ds, __m512& value, __m512 (&g)[3],
+                                       __m512 hi, const __m512 (&ghi)[3]) {
+  const __m512 lo = value;
+#pragma GCC unroll 3
+  for (int b = 0; b < 3; ++b) {
+    const __m512 l = lerp16(s, g[b], ghi[b]);
+    g[b] = b == A ? _mm512_add_ps(l, _mm512_mul_ps(ds, _mm512_sub_ps(hi, lo))) : l;
+  }
+  value = lerp16(s, lo, hi);
+}
+
 // The float half for lanes 16G .. 16G+15 of a 64-point batch, from the corner hashes H.
-template <int G>
-PROCTEX_KERNEL void gradient3_group(const __m512 (&f)[3][4], const __m512i (&H)[8], float* out) {
+template <int G, bool Grad>
+PROCTEX_KERNEL void gradient3_group(const __m512 (&f)[3][4], const __m512i (&H)[8], float* out,
+                                    float* const* grad) {
   const __m512 unit = _mm512_set1_ps(1.0f);
   const __m512 fx = f[0][G], fy = f[1][G], fz = f[2][G];
   const __m512 gx = _mm512_sub_ps(fx, unit), gy = _mm512_sub_ps(fy, unit),
                gz = _mm512_sub_ps(fz, unit);
   __m512 v[8];
+  __m512 cg[8][3];
 #pragma GCC unroll 8
   for (int k = 0; k < 8; ++k) {
     const __m512i h = _mm512_cvtepu8_epi32(_mm512_extracti32x4_epi32(H[k], G));
-    v[k] = grad16(h, (k & 1) ? gx : fx, (k & 2) ? gy : fy, (k & 4) ? gz : fz);
+    v[k] = grad16<Grad>(h, (k & 1) ? gx : fx, (k & 2) ? gy : fy, (k & 4) ? gz : fz, cg[k]);
   }
   const __m512 sx = fade16(fx), sy = fade16(fy), sz = fade16(fz);
-  const __m512 x00 = lerp16(sx, v[0], v[1]), x10 = lerp16(sx, v[2], v[3]),
-               x01 = lerp16(sx, v[4], v[5]), x11 = lerp16(sx, v[6], v[7]);
-  const __m512 y0 = lerp16(sy, x00, x10), y1 = lerp16(sy, x01, x11);
-  _mm512_storeu_ps(out + 16 * G, lerp16(sz, y0, y1));
+  if constexpr (!Grad) {
+    const __m512 x00 = lerp16(sx, v[0], v[1]), x10 = lerp16(sx, v[2], v[3]),
+                 x01 = lerp16(sx, v[4], v[5]), x11 = lerp16(sx, v[6], v[7]);
+    const __m512 y0 = lerp16(sy, x00, x10), y1 = lerp16(sy, x01, x11);
+    _mm512_storeu_ps(out + 16 * G, lerp16(sz, y0, y1));
+  } else {
+    const __m512 dsx = dfade16(fx), dsy = dfade16(fy), dsz = dfade16(fz);
+    // reduce_corners<3, true>: pairs (0,1) (2,3) (4,5) (6,7) along x, then along y, then z.
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) {
+      v[k] = v[2 * k];
+      cg[k][0] = cg[2 * k][0], cg[k][1] = cg[2 * k][1], cg[k][2] = cg[2 * k][2];
+      lerp_with_gradient<0>(sx, dsx, v[k], cg[k], v[2 * k + 1], cg[2 * k + 1]);
+    }
+#pragma GCC unroll 2
+    for (int k = 0; k < 2; ++k) {
+      v[k] = v[2 * k];
+      cg[k][0] = cg[2 * k][0], cg[k][1] = cg[2 * k][1], cg[k][2] = cg[2 * k][2];
+      lerp_with_gradient<1>(sy, dsy, v[k], cg[k], v[2 * k + 1], cg[2 * k + 1]);
+    }
+    lerp_with_gradient<2>(sz, dsz, v[0], cg[0], v[1], cg[1]);
+    _mm512_storeu_ps(out + 16 * G, v[0]);
+    for (int b = 0; b < 3; ++b) _mm512_storeu_ps(grad[b] + 16 * G, cg[0][b]);
+  }
 }
 
 // Evaluates points [0, n - n % 64) and returns how many it did; the caller does the rest.
+// With Grad, grad[0..2] receive the analytic gradient as gradient_noise<3, true> computes it.
+template <bool Grad>
 inline std::size_t gradient3_avx512(const BasisParams& bp, std::size_t n, const float* px,
-                                    const float* py, const float* pz, float* out) {
+                                    const float* py, const float* pz, float* out,
+                                    float* const* grad) {
   const PermBytes perm(*bp.lattice);
   const __m512i one = _mm512_set1_epi8(1);
   std::size_t done = 0;
@@ -121,10 +180,14 @@ inline std::size_t gradient3_avx512(const BasisParams& bp, std::size_t n, const 
         H[i + 2 * j + 4] = perm(_mm512_add_epi8(B, Z1));
       }
     }
-    gradient3_group<0>(f, H, out + done);
-    gradient3_group<1>(f, H, out + done);
-    gradient3_group<2>(f, H, out + done);
-    gradient3_group<3>(f, H, out + done);
+    float* g[3] = {nullptr, nullptr, nullptr};
+    if constexpr (Grad) {
+      for (int b = 0; b < 3; ++b) g[b] = grad[b] + done;
+    }
+    gradient3_group<0, Grad>(f, H, out + done, g);
+    gradient3_group<1, Grad>(f, H, out + done, g);
+    gradient3_group<2, Grad>(f, H, out + done, g);
+    gradient3_group<3, Grad>(f, H, out + done, g);
   }
   return done;
 }

@@ -1,4 +1,5 @@
 // proctex noise: images, plots, statistics and point values of every noise and fractal.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -43,6 +44,10 @@ T require(std::optional<T> value, const std::string& option, const std::string& 
 }
 
 noise::NoiseSpec build_spec(const NoiseArgs& a, int dims, const Size& size) {
+  if (!(a.frequency > 0.0f) || !std::isfinite(a.frequency)) {
+    throw UserError("--frequency " + std::to_string(a.frequency) + ": must be a positive number");
+  }
+  if (!std::isfinite(a.z) || !std::isfinite(a.w)) throw UserError("--z and --w must be finite");
   noise::NoiseSpec spec;
   spec.basis.basis = require(noise::parse_basis(a.type), "--type", a.type,
                              "white, value, value-linear, gradient, value-gradient, simplex, "
@@ -63,9 +68,6 @@ noise::NoiseSpec build_spec(const NoiseArgs& a, int dims, const Size& size) {
   if (*a.gain_option && *a.roughness_option) {
     throw UserError("--gain and --roughness both set the amplitude ratio; give only one");
   }
-  spec.fractal.gain = *a.roughness_option
-                          ? noise::FractalSpec::gain_for_roughness(a.roughness, a.lacunarity)
-                          : a.gain;
   if (a.tileable) {
     // The image is one period: `frequency` cells across, frequency * H / W cells down.
     if (!(a.frequency >= 1.0f) || std::floor(a.frequency) != a.frequency) {
@@ -83,6 +85,10 @@ noise::NoiseSpec build_spec(const NoiseArgs& a, int dims, const Size& size) {
       spec.fractal.lacunarity = 2.0f;  // a tile needs whole periods in every octave
     }
   }
+  // After --tileable, which may have fixed the lacunarity the roughness refers to.
+  spec.fractal.gain = *a.roughness_option ? noise::FractalSpec::gain_for_roughness(
+                                                a.roughness, spec.fractal.lacunarity)
+                                          : a.gain;
   if (!a.warp.empty()) {
     auto v = parse_floats("--warp", a.warp, 2, 2);
     spec.warp.amplitude = v[0];
@@ -147,10 +153,11 @@ image::Image plot_1d(const noise::Noise& n, const NoiseArgs& a, const Size& size
   image::PlotOptions options;
   options.width = size.width;
   options.height = size.height;
-  const noise::Range r = n.range();
-  options.y_min = std::max(r.lo, -1.1f);
-  options.y_max = std::min(r.hi, 1.1f);
-  if (options.y_min >= 0) options.y_min = 0;
+  // The axis shows [-1, 1] (or [0, 1] for unsigned noise), widened to whatever the data reach.
+  const bool is_signed = n.range().lo < 0.0f;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  options.y_min = std::min(*lo, is_signed ? -1.0f : 0.0f);
+  options.y_max = std::max(*hi, 1.0f);
   options.x_min = series.x.front();
   options.x_max = series.x.back();
   options.title = "1D " + a.type + " noise" + (a.fractal == "none" ? "" : " (" + a.fractal + ")");
@@ -174,7 +181,7 @@ void run(const NoiseArgs& a) {
   noise::Slice slice;
   slice.width = size.width;
   slice.height = dims == 1 ? 1 : size.height;
-  const auto off = parse_floats("--offset", a.offset, 1, 4);
+  const auto off = parse_floats("--offset", a.offset, 1, 2);  // z and w come from --z, --w
   for (std::size_t k = 0; k < off.size(); ++k) slice.origin[k] = off[k];
   slice.origin[2] = a.z;
   slice.origin[3] = a.w;
@@ -251,10 +258,13 @@ void add_noise_command(CLI::App& app) {
   cmd->add_flag("--tileable", a.tileable, "periodic noise: the image tiles seamlessly");
   cmd->add_option("--warp", a.warp, "A,F: domain perturbation p + A * noise(p * F)");
   cmd->add_option("--threads", a.threads, "threads (0: all)")->capture_default_str();
-  cmd->add_option("-o,--output", a.output, "output .png, .exr or .npy");
-  cmd->add_option("--points", a.points, "file of points (one per line, or - for stdin)");
-  cmd->add_flag("--gradient", a.gradient, "with --points: also print the gradient");
-  cmd->add_flag("--stats", a.stats, "print min, max, mean, stddev and spectrum peak as JSON");
+  CLI::Option* output = cmd->add_option("-o,--output", a.output, "output .png, .exr or .npy");
+  CLI::Option* points =
+      cmd->add_option("--points", a.points, "file of points (one per line, or - for stdin)")
+          ->excludes(output);
+  cmd->add_flag("--gradient", a.gradient, "with --points: also print the gradient")->needs(points);
+  cmd->add_flag("--stats", a.stats, "print min, max, mean, stddev and spectrum peak as JSON")
+      ->excludes(points);
   cmd->callback([args] {
     // Points are 3D unless --dims says otherwise; images default to 2D.
     if (!args->points.empty() && !*args->dims_option) args->dims = 3;

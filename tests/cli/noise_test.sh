@@ -62,6 +62,14 @@ printf '1 2 3\n4 5\n' >"$dir/short.txt"
 expect_error 2 "short.txt:2: expected 3 coordinates" noise --points "$dir/short.txt"
 expect_error 2 "cannot open" noise --points "$dir/missing.txt"
 expect_error 2 "not expected: --bogus-option" noise --bogus-option
+expect_error 2 "--frequency nan" noise --frequency nan -o "$dir/out/x.png"
+expect_error 2 "--frequency" noise --frequency 0 -o "$dir/out/x.png"
+expect_error 2 "overflows" noise --fractal fbm --lacunarity 100 --octaves 32 -o "$dir/out/x.png"
+expect_error 2 "over 1048576" noise --type cellular --tileable --fractal fbm --lacunarity 16 --octaves 9 --frequency 4 -o "$dir/out/x.png"
+expect_error 2 "excludes --points" noise --points "$dir/p2.txt" -o "$dir/out/x.png"
+expect_error 2 "requires --points" noise --gradient -o "$dir/out/x.png"
+expect_error 2 "--offset" noise --offset 0,0,5 -o "$dir/out/x.png"
+
 
 echo "noise cli: $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,5 +1,6 @@
 #include "proctex/noise/noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -54,6 +55,23 @@ void validate(const NoiseSpec& spec, int dims) {
       invalid("a tileable fractal needs an integer lacunarity (e.g. 2), not " +
               std::to_string(f.lacunarity));
     }
+    // The last octave's frequency and amplitude must stay finite, and a tile's last-octave
+    // period must fit the lattice arithmetic.
+    const double last = std::ceil(static_cast<double>(f.octaves)) - 1.0;
+    const double top_frequency = std::pow(static_cast<double>(f.lacunarity), last);
+    const double top_amplitude = std::pow(std::fabs(static_cast<double>(f.gain)), last);
+    if (!(top_frequency < 1e30) || !(top_amplitude < 1e30)) {
+      invalid("octaves " + std::to_string(f.octaves) + " with lacunarity " +
+              std::to_string(f.lacunarity) + " and gain " + std::to_string(f.gain) +
+              ": the last octave's frequency or amplitude overflows");
+    }
+    for (int a = 0; a < dims; ++a) {
+      if (b.period[a] > 0 && static_cast<double>(b.period[a]) * top_frequency > (1 << 20)) {
+        invalid("a tileable fractal's last octave would have period " +
+                std::to_string(static_cast<double>(b.period[a]) * top_frequency) +
+                " cells (over 1048576): use fewer octaves, a smaller lacunarity or frequency");
+      }
+    }
   }
   if (spec.warp.amplitude != 0.0f) {
     if (!std::isfinite(spec.warp.amplitude) || !std::isfinite(spec.warp.frequency)) {
@@ -67,6 +85,21 @@ void validate(const NoiseSpec& spec, int dims) {
   }
 }
 
+// Simplex lattice periods must be multiples of 3 (simplex_periodic.h): period Q uses a lattice
+// of 3 round(Q/3) cells scaled onto Q. An axis without a period gets 768, a multiple of both 3
+// and the permutation's 256.
+void set_simplex_periods(BasisParams& bp, const std::int64_t* periods, int dims) {
+  for (int a = 0; a < 3; ++a) {
+    const std::int64_t want = a < dims ? periods[a] : 0;
+    const std::int64_t cells =
+        want > 0 ? std::max<std::int64_t>(3, 3 * std::llround(static_cast<double>(want) / 3.0))
+                 : 768;
+    bp.simplex_period[a] = static_cast<std::int32_t>(cells);
+    bp.simplex_scale[a] =
+        want > 0 ? static_cast<float>(static_cast<double>(cells) / static_cast<double>(want)) : 1.0f;
+  }
+}
+
 BasisParams make_basis(const BasisSpec& b, const Lattice* lattice, int dims) {
   BasisParams bp;
   bp.lattice = lattice;
@@ -75,15 +108,8 @@ BasisParams make_basis(const BasisSpec& b, const Lattice* lattice, int dims) {
     // An axis without a period wraps at the permutation's 256, exactly as non-periodic noise.
     bp.period[a] = (a < dims && b.period[a] > 0) ? b.period[a] : 256;
   }
-  for (int a = 0; a < 3; ++a) {
-    // Simplex lattice periods must be multiples of 3 (simplex_periodic.h); an axis without a
-    // period gets 768, a multiple of both 3 and the permutation's 256.
-    const std::int32_t want = (a < dims && b.period[a] > 0) ? b.period[a] : 0;
-    const std::int32_t cells =
-        want ? std::max(3, 3 * static_cast<std::int32_t>(std::lround(want / 3.0))) : 768;
-    bp.simplex_period[a] = cells;
-    bp.simplex_scale[a] = want ? static_cast<float>(cells) / static_cast<float>(want) : 1.0f;
-  }
+  const std::int64_t periods[4] = {b.period[0], b.period[1], b.period[2], b.period[3]};
+  set_simplex_periods(bp, periods, dims);
   bp.gradient_weight = b.gradient_weight;
   bp.cell = b.cell;
   bp.metric = b.metric;
@@ -114,18 +140,20 @@ std::shared_ptr<const NoiseImpl> compile(const NoiseSpec& spec, int dims) {
     std::int64_t period_scale = 1;
     for (int i = 0; i < count; ++i) {
       BasisParams bp = impl->basis;
+      std::int64_t periods[4] = {0, 0, 0, 0};
       for (int a = 0; a < dims; ++a) {
         if (spec.basis.period[a] > 0) {
-          bp.period[a] = static_cast<std::int32_t>(spec.basis.period[a] * period_scale);
+          periods[a] = spec.basis.period[a] * period_scale;  // validate() bounds this by 2^20
+          bp.period[a] = static_cast<std::int32_t>(periods[a]);
         }
       }
+      set_simplex_periods(bp, periods, dims);
       impl->octave.push_back(bp);
       const float weight = i < impl->whole_octaves ? 1.0f : impl->partial_octave;
       impl->factors.push_back({amp, freq, weight, f.offset, f.ridge_gain});
       amp *= f.gain;
       freq *= f.lacunarity;
-      period_scale = std::min<std::int64_t>(period_scale * static_cast<std::int64_t>(f.lacunarity),
-                                            std::int64_t{1} << 30);
+      if (impl->basis.periodic) period_scale *= static_cast<std::int64_t>(f.lacunarity);
     }
   }
 
@@ -139,7 +167,8 @@ std::shared_ptr<const NoiseImpl> compile(const NoiseSpec& spec, int dims) {
       for (int b = 0; b < dims; ++b) {
         wb.period[b] = spec.basis.period[b] > 0
                            ? static_cast<std::int32_t>(std::lround(
-                                 static_cast<float>(spec.basis.period[b]) * spec.warp.frequency))
+                                 static_cast<float>(spec.basis.period[b]) *
+                                 std::fabs(spec.warp.frequency)))
                            : 0;
       }
       impl->warp[a] = make_basis(wb, wl.get(), dims);

@@ -239,5 +239,20 @@ TEST(ValueNoiseMean, IsNearZeroForEverySeed) {
   }
 }
 
+// The CLI writes a noise to PNG as it is when range().lo >= 0 and maps [-1, 1] to [0, 1]
+// otherwise, so unsigned noises must report a lower bound of exactly 0.
+TEST(RangeBounds, UnsignedNoisesStartAtExactlyZero) {
+  NoiseSpec cellular;
+  cellular.basis.basis = Basis::Cellular;
+  EXPECT_EQ(Noise(cellular, 2).range().lo, 0.0f);
+  NoiseSpec turbulence;
+  turbulence.fractal.kind = Fractal::Turbulence;
+  EXPECT_EQ(Noise(turbulence, 3).range().lo, 0.0f);
+  NoiseSpec ridged;
+  ridged.fractal.kind = Fractal::Ridged;
+  EXPECT_EQ(Noise(ridged, 3).range().lo, 0.0f);
+  EXPECT_LT(Noise(NoiseSpec{}, 3).range().lo, -1.0f);  // Perlin's 3D noise reaches -1.036
+}
+
 }  // namespace
 }  // namespace proctex::noise

@@ -24,6 +24,10 @@ Interval absolute(Interval a) {
   if (a.hi <= 0) return {-a.hi, -a.lo};
   return {0, std::max(-a.lo, a.hi)};
 }
+Interval square(Interval a) {
+  const Interval m = absolute(a);
+  return {m.lo * m.lo, m.hi * m.hi};
+}
 Interval clamp01(Interval a) {
   return {std::clamp(a.lo, 0.0, 1.0), std::clamp(a.hi, 0.0, 1.0)};
 }
@@ -97,10 +101,9 @@ Range Noise::range() const {
         break;
       case Fractal::Ridged: {
         const Interval s0 = Interval{o.offset, o.offset} + scaled(absolute(n), -1.0);
-        const Interval s2 = s0 * s0 * weight;
+        const Interval s2 = square(s0) * weight;
         sum = sum + scaled(s2, cw);
         weight = clamp01(scaled(s2, o.ridge_gain));
-        // s0 * s0 as an interval product ignores that both factors are equal; it still bounds.
         break;
       }
       case Fractal::Hybrid: {
@@ -112,9 +115,12 @@ Range Noise::range() const {
       }
     }
   }
-  // Widen by a few float ulps for rounding in the float evaluation.
+  // Widen by a few float ulps for rounding in the float evaluation; a bound of exactly 0 stays
+  // (those noises are sums of non-negative terms, which float keeps non-negative), so callers
+  // can tell unsigned noises by lo >= 0.
   const double pad = 1e-5 * std::max(1.0, std::max(std::fabs(sum.lo), std::fabs(sum.hi)));
-  return {static_cast<float>(sum.lo - pad), static_cast<float>(sum.hi + pad)};
+  return {static_cast<float>(sum.lo == 0.0 ? 0.0 : sum.lo - pad),
+          static_cast<float>(sum.hi == 0.0 ? 0.0 : sum.hi + pad)};
 }
 
 }  // namespace proctex::noise

@@ -53,7 +53,8 @@ struct AxisSplit {
 PROCTEX_KERNEL AxisSplit split_axis(float x) {
   const float fl = lattice_floor(x);
   const float reduced = fl - 256.0f * lattice_floor(fl * (1.0f / 256.0f));
-  const std::int32_t cell = static_cast<std::int32_t>(reduced);
+  // The mask keeps a non-finite x (unspecified result) from indexing outside the tables.
+  const std::int32_t cell = static_cast<std::int32_t>(reduced) & 255;
   return {cell, (cell + 1) & 255, x - fl, cell};
 }
 
@@ -65,7 +66,8 @@ PROCTEX_KERNEL AxisSplit split_axis_periodic(float x, std::int32_t period) {
   const double q = static_cast<double>(fl) / p;
   double qf = static_cast<double>(static_cast<std::int64_t>(q));
   qf = qf > q ? qf - 1.0 : qf;
-  const std::int32_t cell = static_cast<std::int32_t>(static_cast<double>(fl) - p * qf);
+  std::int32_t cell = static_cast<std::int32_t>(static_cast<double>(fl) - p * qf);
+  cell = (cell >= 0) & (cell < period) ? cell : 0;  // only a non-finite x lands outside
   const std::int32_t next = cell + 1 == period ? 0 : cell + 1;
   return {cell & 255, next & 255, x - fl, cell};
 }

@@ -18,6 +18,24 @@ inline constexpr float kSimplexSkew[5] = {0.0f, 0.0f, 0.36602540378443865f, 1.0f
 inline constexpr float kSimplexUnskew[5] = {0.0f, 0.0f, 0.21132486540518712f, 1.0f / 6.0f,
                                             0.13819660112501052f};
 
+// One simplex corner's contribution (0.5 - r^2)^4 (g . d) at offset d (|d|^2 = r2) from the
+// corner with hash h, added to n, and its derivative t^4 g - 8 t^3 (g . d) d added to grad.
+template <int D, bool Grad>
+PROCTEX_KERNEL void add_simplex_corner(std::int32_t h, const float* d, float r2, float& n,
+                                       float* grad) {
+  const float t = std::max(0.5f - r2, 0.0f);
+  float g[4];
+  const float gd = corner_gradient<D, Grad>(h, d, g);
+  const float t2 = t * t;
+  const float t4 = t2 * t2;
+  n += t4 * gd;
+  if constexpr (Grad) {
+    const float radial = 8.0f * t2 * t * gd;
+#pragma GCC unroll 4
+    for (int a = 0; a < D; ++a) grad[a] += t4 * g[a] - radial * d[a];
+  }
+}
+
 template <int D, bool Grad>
 PROCTEX_KERNEL float simplex_noise(const BasisParams& bp, const float* p, float* grad) {
   constexpr float F = kSimplexSkew[D];
@@ -70,17 +88,7 @@ PROCTEX_KERNEL float simplex_noise(const BasisParams& bp, const float* p, float*
       c[a] = (c0[a] + (step ? 1 : 0)) & 255;
       r2 += d[a] * d[a];
     }
-    const float t = std::max(0.5f - r2, 0.0f);
-    float g[4];
-    const float gd = corner_gradient<D, Grad>(hash_cell<D>(*bp.lattice, c), d, g);
-    const float t2 = t * t;
-    const float t4 = t2 * t2;
-    n += t4 * gd;
-    if constexpr (Grad) {
-      const float radial = 8.0f * t2 * t * gd;
-#pragma GCC unroll 4
-      for (int a = 0; a < D; ++a) grad[a] += t4 * g[a] - radial * d[a];
-    }
+    add_simplex_corner<D, Grad>(hash_cell<D>(*bp.lattice, c), d, r2, n, grad);
   }
   constexpr float scale = kSimplexScale[D];
   if constexpr (Grad) {

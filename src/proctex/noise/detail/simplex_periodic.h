@@ -77,17 +77,7 @@ PROCTEX_KERNEL float simplex_periodic3(const BasisParams& bp, const float* p_in,
     for (int a = 0; a < 3; ++a) {
       c[a] = fold_index(wrap_index(6 * lattice_point[a] - sum, 6 * bp.simplex_period[a]));
     }
-    const float t = std::max(0.5f - r2, 0.0f);
-    float g[3];
-    const float gd = corner_gradient<3, Grad>(hash_cell<3>(*bp.lattice, c), d, g);
-    const float t2 = t * t;
-    const float t4 = t2 * t2;
-    n += t4 * gd;
-    if constexpr (Grad) {
-      const float radial = 8.0f * t2 * t * gd;
-#pragma GCC unroll 3
-      for (int a = 0; a < 3; ++a) g3[a] += t4 * g[a] - radial * d[a];
-    }
+    add_simplex_corner<3, Grad>(hash_cell<3>(*bp.lattice, c), d, r2, n, g3);
   }
   constexpr float scale = kSimplexScale[3];
   if constexpr (Grad) {

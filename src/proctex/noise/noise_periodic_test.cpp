@@ -165,11 +165,21 @@ TEST_P(Periodic, RepeatsAfterItsPeriod) {
 // 256 for the period 300, where the permutation's own wrap lies inside the period), checking
 // every step against a Lipschitz bound. White noise and cell ids are piecewise constant, so
 // only the continuous returns are walked.
-TEST_P(Periodic, IsContinuousAcrossTheWrap) {
-  const Case& c = GetParam();
-  if (c.spec.basis.basis == Basis::White || c.spec.basis.cell == CellReturn::CellId) {
-    GTEST_SKIP() << "piecewise constant";
+class PeriodicContinuity : public testing::TestWithParam<Case> {};
+
+std::vector<Case> continuous_cases() {
+  std::vector<Case> cases;
+  for (const Case& c : all_cases()) {
+    const bool piecewise_constant =
+        c.spec.basis.basis == Basis::White ||
+        (c.spec.basis.basis == Basis::Cellular && c.spec.basis.cell == CellReturn::CellId);
+    if (!piecewise_constant) cases.push_back(c);
   }
+  return cases;
+}
+
+TEST_P(PeriodicContinuity, IsContinuousAcrossTheWrap) {
+  const Case& c = GetParam();
   const Noise noise(c.spec, c.dims);
   // As in noise_continuity_gradient_test.cpp: 16 per octave, times amp * freq (= 1 for each
   // octave here: gain 1/2, lacunarity 2), which also covers the measured ridged gradients.
@@ -202,6 +212,10 @@ TEST_P(Periodic, IsContinuousAcrossTheWrap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Noises, Periodic, testing::ValuesIn(all_cases()),
+                         [](const testing::TestParamInfo<Case>& param) {
+                           return param.param.name;
+                         });
+INSTANTIATE_TEST_SUITE_P(Noises, PeriodicContinuity, testing::ValuesIn(continuous_cases()),
                          [](const testing::TestParamInfo<Case>& param) {
                            return param.param.name;
                          });

@@ -10,8 +10,10 @@ target_compile_options(proctex_options INTERFACE
   -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_include_directories(proctex_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
-# Flags for the per-instruction-set kernel builds.
+# Flags for the per-instruction-set kernel builds. -O3 (as release) even in debug builds: at -O0 those objects
+# would emit their own weak copies of small std:: helpers (std::max, std::sqrt), and the linker
+# could pick an AVX copy for baseline code (scripts/check-kernel-symbols tests this).
 set(PROCTEX_ISA_FLAGS_generic "")
-set(PROCTEX_ISA_FLAGS_avx2 -mavx2 -mfma -mbmi2 -mf16c -mprefer-vector-width=256)
-set(PROCTEX_ISA_FLAGS_avx512 -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx512vbmi -mavx2 -mfma -mbmi2
+set(PROCTEX_ISA_FLAGS_avx2 -O3 -mavx2 -mfma -mbmi2 -mf16c -mprefer-vector-width=256)
+set(PROCTEX_ISA_FLAGS_avx512 -O3 -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx512vbmi -mavx2 -mfma -mbmi2
     -mprefer-vector-width=512)

@@ -7,3 +7,6 @@ add_test(NAME cli.noise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/noise_test.sh $
 set_tests_properties(cli.noise PROPERTIES LABELS quick)
 add_test(NAME architecture.includes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-includes)
 set_tests_properties(architecture.includes PROPERTIES LABELS quick)
+add_test(NAME architecture.kernel_symbols
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-kernel-symbols $<TARGET_OBJECTS:proctex_noise>)
+set_tests_properties(architecture.kernel_symbols PROPERTIES LABELS quick)

@@ -1,5 +1,6 @@
 add_library(proctex_base
   atomic_file.cpp
+  diagnostic.cpp
   cpu.cpp
   parallel.cpp)
 add_library(proctex::base ALIAS proctex_base)

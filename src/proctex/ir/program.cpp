@@ -1,0 +1,63 @@
+#include "proctex/ir/program.h"
+
+#include <array>
+#include <bit>
+
+namespace proctex::ir {
+
+namespace {
+
+constexpr std::array<OpInfo, kOpCount> kOpTable = {{
+#define PROCTEX_IR_INFO(id, text, dst, src, flags) {text, dst, src, flags},
+    PROCTEX_IR_OPS(PROCTEX_IR_INFO)
+#undef PROCTEX_IR_INFO
+}};
+
+}  // namespace
+
+const OpInfo& op_info(Op op) { return kOpTable[static_cast<std::size_t>(op)]; }
+
+std::optional<Op> parse_op(std::string_view name) {
+  for (std::size_t i = 0; i < kOpTable.size(); ++i)
+    if (kOpTable[i].name == name) return static_cast<Op>(i);
+  return std::nullopt;
+}
+
+char type_letter(Type type) {
+  switch (type) {
+    case Type::Float: return 'f';
+    case Type::Int: return 'i';
+    case Type::Bool: return 'b';
+  }
+  return '?';
+}
+
+const std::vector<InputInfo>& known_inputs() {
+  static const std::vector<InputInfo> inputs = {
+      {"P", 3, true},  {"N", 3, true}, {"uv", 2, true},
+      {"Pref", 3, true}, {"I", 3, true}, {"time", 1, false},
+  };
+  return inputs;
+}
+
+const InputInfo* find_input(std::string_view name) {
+  for (const InputInfo& input : known_inputs())
+    if (input.name == name) return &input;
+  return nullptr;
+}
+
+Reg Program::add_register(Type type, std::string name) {
+  regs.push_back(RegisterInfo{type, false, std::move(name)});
+  return static_cast<Reg>(regs.size() - 1);
+}
+
+Instruction& Program::emit(Op op, std::vector<Reg> dst, std::vector<Reg> src, std::uint32_t imm,
+                           SourceLoc loc) {
+  code.push_back(Instruction{op, std::move(dst), std::move(src), imm, loc});
+  return code.back();
+}
+
+std::uint32_t float_bits(float value) { return std::bit_cast<std::uint32_t>(value); }
+float bits_float(std::uint32_t bits) { return std::bit_cast<float>(bits); }
+
+}  // namespace proctex::ir

@@ -1,0 +1,56 @@
+#pragma once
+// What the executors read and write: shading inputs and outputs for a batch of points, in
+// structure-of-arrays form (one array per component, one element per lane).
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace proctex::vm {
+
+// The batched executor's register width: it runs a program over chunks of this many lanes.
+// A multiple of 4, so that chunks never split a 2x2 quad.
+inline constexpr std::size_t kBatchLanes = 256;
+static_assert(kBatchLanes % 4 == 0);
+
+// Per-lane shading inputs. A null array stands for its default on every lane:
+// P = 0, N = (0, 0, 1), uv = 0, Pref = P, I = (0, 0, -1).
+struct ShadingBatch {
+  std::size_t count = 0;  // lanes; any number (the batched executor splits it into chunks)
+  // Lanes 4q .. 4q+3 form a 2x2 pixel quad: (x, y), (x+1, y), (x, y+1), (x+1, y+1), y up, so
+  // dFdx/dFdy are fine derivatives. Requires count % 4 == 0. Without quads derivatives are 0.
+  bool quads = false;
+  const float* P[3] = {};
+  const float* N[3] = {};
+  const float* uv[2] = {};
+  const float* Pref[3] = {};
+  const float* I[3] = {};
+  float time = 0.0f;  // the uniform input `time`
+};
+
+// An output other than colour, normal and opacity, asked for by name. planes[c] receives
+// component c (a null plane is skipped); int outputs arrive converted to float, bools as 0 or 1.
+struct NamedOutput {
+  std::string_view name;
+  std::vector<float*> planes;
+};
+
+// Per-lane outputs for lanes [0, count); any null plane is not written.
+//   color:   RGBA; a vec3 colour gets alpha 1; without a colour output (0, 0, 0, 1).
+//   normal:  the program's Normal output, or the input N when it has none.
+//   opacity: the program's Opacity output, or 1.
+// Discarded lanes (the program's discard register true) get colour (0, 0, 0, 0) and opacity 0.
+// Asking for a named output the program lacks is a UserError.
+struct OutputBatch {
+  float* color[4] = {};
+  float* normal[3] = {};
+  float* opacity = nullptr;
+  std::vector<NamedOutput> other;
+};
+
+struct ExecOptions {
+  // A loop whose counter passes this many iterations stops the evaluation with a UserError.
+  std::uint64_t max_iterations = 1'000'000;
+};
+
+}  // namespace proctex::vm

@@ -1,0 +1,33 @@
+#include "proctex/vm/detail/shading_io.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "proctex/base/error.h"
+
+namespace proctex::vm::detail {
+
+std::vector<const ir::Output*> named_outputs(const Executable& executable, const OutputBatch& out) {
+  std::vector<const ir::Output*> named;
+  for (const NamedOutput& request : out.other) {
+    const ir::Output* output = executable.find_output(request.name);
+    if (!output) {
+      std::string known;
+      for (const ir::Output& o : executable.program().outputs)
+        known += (known.empty() ? "" : ", ") + o.name;
+      throw UserError("the texture has no output '" + std::string(request.name) + "'" +
+                      (known.empty() ? std::string() : "; outputs: " + known));
+    }
+    named.push_back(output);
+  }
+  return named;
+}
+
+void check_batch(const ShadingBatch& batch) {
+  if (batch.quads && batch.count % 4 != 0) {
+    throw std::invalid_argument("ShadingBatch: quads need a count divisible by 4, got " +
+                                std::to_string(batch.count));
+  }
+}
+
+}  // namespace proctex::vm::detail

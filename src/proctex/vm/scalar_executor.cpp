@@ -1,0 +1,163 @@
+#include "proctex/vm/scalar_executor.h"
+
+#include <algorithm>
+#include <bit>
+#include <vector>
+
+#include "proctex/vm/detail/decoded.h"
+#include "proctex/vm/detail/loop_budget.h"
+#include "proctex/vm/detail/noise_binding.h"
+#include "proctex/vm/detail/scalar_ops.h"
+#include "proctex/vm/detail/shading_io.h"
+
+namespace proctex::vm {
+
+using detail::Bits;
+using detail::DecodedInstruction;
+using detail::Exec;
+
+struct ScalarExecutor::State {
+  const Executable* executable;
+  const detail::Decoded* d;
+  const ParameterValues* parameters;
+  ExecOptions options;
+  std::size_t lanes = 1;     // 1, or 4 for a quad
+  std::vector<Bits> regs;    // register r, lane l at r * 4 + l
+  std::vector<std::uint64_t> loop_counters;
+  detail::NoiseCache noise_cache;
+  std::vector<Bits> bits;    // scratch: one lane's sources
+  std::vector<float> knots;  // scratch
+
+  State(const Executable& e, const ParameterValues& p, ExecOptions o)
+      : executable(&e),
+        d(&e.decoded()),
+        parameters(&p),
+        options(o),
+        regs(d->program.regs.size() * 4),
+        loop_counters(d->loop_count),
+        noise_cache(d->noise_instructions) {}
+
+  Bits& reg(ir::Reg r, std::size_t lane) { return regs[std::size_t{r} * 4 + lane]; }
+  void set_all(ir::Reg r, Bits value) {
+    for (std::size_t l = 0; l < lanes; ++l) reg(r, l) = value;
+  }
+
+  void load(const ShadingBatch& batch, std::size_t first);
+  void execute();
+  void gather(const DecodedInstruction& in, std::size_t lane) {
+    const ir::Reg* src = d->src(in);
+    bits.resize(in.src_count);
+    for (std::size_t i = 0; i < in.src_count; ++i) bits[i] = reg(src[i], lane);
+  }
+};
+
+void ScalarExecutor::State::load(const ShadingBatch& batch, std::size_t first) {
+  std::fill(regs.begin(), regs.end(), 0);
+  const auto& params = d->program.params;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    for (std::size_t c = 0; c < params[i].regs.size(); ++c)
+      set_all(params[i].regs[c], parameters->all_bits()[i][c]);
+  for (const detail::InputSlot& input : d->inputs) {
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const float v = detail::input_value(batch, input.source, input.component, first + l);
+      reg(input.reg, l) = std::bit_cast<Bits>(v);
+    }
+  }
+  std::fill(loop_counters.begin(), loop_counters.end(), 0);
+}
+
+void ScalarExecutor::State::execute() {
+  const std::vector<DecodedInstruction>& code = d->code;
+  std::size_t pc = 0;
+  while (pc < code.size()) {
+    const DecodedInstruction& in = code[pc];
+    const ir::Reg* dst = d->dst(in);
+    switch (in.exec) {
+      case Exec::Lane:
+        for (std::size_t l = 0; l < lanes; ++l) {
+          gather(in, l);
+          reg(dst[0], l) = in.lane(bits.data());
+        }
+        break;
+      case Exec::Const:
+        set_all(dst[0], in.imm);
+        break;
+      case Exec::DFdx:
+      case Exec::DFdy: {
+        const ir::Reg src = d->src(in)[0];
+        float v[4] = {}, out[4] = {};
+        if (lanes == 4 && !d->uniform[src]) {
+          for (std::size_t l = 0; l < 4; ++l) v[l] = std::bit_cast<float>(reg(src, l));
+          in.exec == Exec::DFdx ? detail::quad_dfdx(v, out) : detail::quad_dfdy(v, out);
+        }
+        for (std::size_t l = 0; l < lanes; ++l) reg(dst[0], l) = std::bit_cast<Bits>(out[l]);
+        break;
+      }
+      case Exec::Noise: {
+        const ir::NoiseSite& site = d->program.noise_sites[in.site];
+        for (std::size_t l = 0; l < lanes; ++l) {
+          gather(in, l);
+          const noise::Noise& noise =
+              noise_cache.get(in.imm, site, detail::noise_config(site, bits.data()));
+          Bits out[5];
+          detail::noise_point(noise, site, bits.data(), out);
+          for (std::size_t k = 0; k < in.dst_count; ++k) reg(dst[k], l) = out[k];
+        }
+        break;
+      }
+      case Exec::Spline:
+        for (std::size_t l = 0; l < lanes; ++l) {
+          gather(in, l);
+          Bits out[4];
+          detail::spline_point(in.imm, bits.data(), in.src_count, out, knots);
+          for (std::size_t k = 0; k < in.dst_count; ++k) reg(dst[k], l) = out[k];
+        }
+        break;
+      case Exec::Jump:
+        pc = in.target;
+        continue;
+      case Exec::BranchNone:
+      case Exec::BranchAny: {
+        const ir::Reg m = d->src(in)[0];
+        bool any = false;
+        for (std::size_t l = 0; l < lanes; ++l) any = any || reg(m, l) != 0;
+        if (any == (in.exec == Exec::BranchAny)) {
+          pc = in.target;
+          continue;
+        }
+        break;
+      }
+      case Exec::LoopBegin:
+        loop_counters[in.imm] = 0;
+        break;
+      case Exec::LoopTick:
+        detail::tick_loop(*d, in, loop_counters[in.imm], options.max_iterations);
+        break;
+      case Exec::Label:
+        break;
+    }
+    ++pc;
+  }
+}
+
+ScalarExecutor::ScalarExecutor(const Executable& executable, const ParameterValues& parameters,
+                               ExecOptions options)
+    : state_(std::make_unique<State>(executable, parameters, options)) {}
+ScalarExecutor::~ScalarExecutor() = default;
+ScalarExecutor::ScalarExecutor(ScalarExecutor&&) noexcept = default;
+ScalarExecutor& ScalarExecutor::operator=(ScalarExecutor&&) noexcept = default;
+
+void ScalarExecutor::run(const ShadingBatch& batch, const OutputBatch& out) {
+  State& s = *state_;
+  detail::check_batch(batch);
+  const std::vector<const ir::Output*> named = detail::named_outputs(*s.executable, out);
+  s.lanes = batch.quads ? 4 : 1;
+  for (std::size_t first = 0; first < batch.count; first += s.lanes) {
+    s.load(batch, first);
+    s.execute();
+    detail::store_outputs(*s.d, named, batch, out, first, s.lanes,
+                          [&s](ir::Reg r, std::size_t lane) { return s.reg(r, lane); });
+  }
+}
+
+}  // namespace proctex::vm

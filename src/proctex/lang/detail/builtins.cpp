@@ -1,0 +1,296 @@
+#include "proctex/lang/detail/builtins.h"
+
+#include <unordered_map>
+
+namespace proctex::lang::detail {
+
+namespace {
+
+using ir::NoiseBasis;
+using ir::NoiseCellReturn;
+using ir::NoiseConfig;
+using ir::NoiseFractal;
+using ir::Op;
+using Post = NoiseForm::Post;
+
+constexpr NoiseConfig kSeed = NoiseConfig::Seed;
+
+NoiseForm form(NoiseBasis basis, std::initializer_list<NoiseConfig> configs,
+               NoiseFractal fractal = NoiseFractal::None, bool gradient = false,
+               Post post = Post::None, NoiseCellReturn cell = NoiseCellReturn::F1) {
+  NoiseForm f;
+  f.basis = basis;
+  f.fractal = fractal;
+  f.gradient = gradient;
+  f.post = post;
+  f.cell = cell;
+  for (NoiseConfig c : configs) f.configs[static_cast<std::size_t>(f.config_count++)] = c;
+  return f;
+}
+
+const std::vector<BuiltinRow>& rows() {
+  static const NoiseForm gradient = form(NoiseBasis::Gradient, {kSeed});
+  static const NoiseForm dgradient = form(NoiseBasis::Gradient, {kSeed}, NoiseFractal::None, true);
+  static const NoiseForm value = form(NoiseBasis::Value, {kSeed});
+  static const NoiseForm value_linear = form(NoiseBasis::ValueLinear, {kSeed});
+  static const NoiseForm value_gradient =
+      form(NoiseBasis::ValueGradient, {NoiseConfig::GradientWeight, kSeed});
+  static const NoiseForm simplex = form(NoiseBasis::Simplex, {kSeed});
+  static const NoiseForm white = form(NoiseBasis::White, {kSeed});
+  static const NoiseForm cellular = form(NoiseBasis::Cellular, {kSeed});
+  static const NoiseForm cellular2 =
+      form(NoiseBasis::Cellular, {kSeed}, NoiseFractal::None, false, Post::Cellular2);
+  static const NoiseForm cellid = form(NoiseBasis::Cellular, {kSeed}, NoiseFractal::None, false,
+                                       Post::None, NoiseCellReturn::CellId);
+  static const NoiseForm cellhash =
+      form(NoiseBasis::White, {kSeed}, NoiseFractal::None, false, Post::CellHash);
+  static const NoiseForm periodic = [] {
+    NoiseForm f = form(NoiseBasis::Gradient, {kSeed});
+    f.periodic = true;
+    return f;
+  }();
+  static const std::initializer_list<NoiseConfig> fractal_configs = {
+      NoiseConfig::Octaves, NoiseConfig::Lacunarity, NoiseConfig::Gain, NoiseConfig::Offset};
+  static const NoiseForm fbm = form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Fbm);
+  static const NoiseForm turbulence =
+      form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Turbulence);
+  static const NoiseForm ridged = form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Ridged);
+  static const NoiseForm hybrid = form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Hybrid);
+  static const NoiseForm dfbm =
+      form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Fbm, true);
+  static const NoiseForm dturbulence =
+      form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Turbulence, true);
+  static const NoiseForm warp = form(
+      NoiseBasis::Gradient, {NoiseConfig::WarpAmplitude, NoiseConfig::WarpFrequency, kSeed});
+  static const NoiseForm vecnoise =
+      form(NoiseBasis::Gradient, {}, NoiseFractal::None, false, Post::VecNoise);
+
+  auto noise = [](std::string_view name, std::string_view sig, const NoiseForm& f, int min_n = 1) {
+    return BuiltinRow{name, sig, Lower::Noise, Op::Noise, &f, min_n, false};
+  };
+  auto map = [](std::string_view name, std::string_view sig, Op op) {
+    return BuiltinRow{name, sig, Lower::Map, op, nullptr, 1, true};
+  };
+  auto special = [](std::string_view name, std::string_view sig, Lower lower, Op op = Op::Mov,
+                    bool foldable = true) {
+    return BuiltinRow{name, sig, lower, op, nullptr, 1, foldable};
+  };
+
+  static const std::vector<BuiltinRow> table = {
+      // Angle and trigonometry.
+      special("radians", "TT", Lower::Radians), special("degrees", "TT", Lower::Degrees),
+      map("sin", "TT", Op::Sin), map("cos", "TT", Op::Cos), map("tan", "TT", Op::Tan),
+      map("asin", "TT", Op::Asin), map("acos", "TT", Op::Acos), map("atan", "TTT", Op::Atan2),
+      map("atan", "TT", Op::Atan), map("sinh", "TT", Op::Sinh), map("cosh", "TT", Op::Cosh),
+      map("tanh", "TT", Op::Tanh), map("asinh", "TT", Op::Asinh), map("acosh", "TT", Op::Acosh),
+      map("atanh", "TT", Op::Atanh),
+      // Exponential.
+      map("pow", "TTT", Op::Pow), map("exp", "TT", Op::Exp), map("log", "TT", Op::Log),
+      map("exp2", "TT", Op::Exp2), map("log2", "TT", Op::Log2), map("sqrt", "TT", Op::Sqrt),
+      map("inversesqrt", "TT", Op::InvSqrt),
+      // Common.
+      map("abs", "TT", Op::FAbs), map("abs", "II", Op::IAbs), map("sign", "TT", Op::FSign),
+      map("sign", "II", Op::ISign), map("floor", "TT", Op::Floor), map("trunc", "TT", Op::Trunc),
+      map("round", "TT", Op::Round), map("roundEven", "TT", Op::RoundEven),
+      map("ceil", "TT", Op::Ceil), map("fract", "TT", Op::Fract), map("mod", "TTT", Op::FMod),
+      map("mod", "TTf", Op::FMod), special("modf", "TT&T", Lower::Modf),
+      map("min", "TTT", Op::FMin), map("min", "TTf", Op::FMin), map("min", "III", Op::IMin),
+      map("min", "IIi", Op::IMin), map("max", "TTT", Op::FMax), map("max", "TTf", Op::FMax),
+      map("max", "III", Op::IMax), map("max", "IIi", Op::IMax), map("clamp", "TTTT", Op::Clamp),
+      map("clamp", "TTff", Op::Clamp), special("clamp", "IIII", Lower::IClamp),
+      special("clamp", "IIii", Lower::IClamp), map("mix", "TTTT", Op::Mix),
+      map("mix", "TTTf", Op::Mix), special("mix", "TTTB", Lower::MixBool),
+      map("step", "TTT", Op::Step), map("step", "TfT", Op::Step),
+      map("smoothstep", "TTTT", Op::Smoothstep), map("smoothstep", "TffT", Op::Smoothstep),
+      map("isnan", "BT", Op::IsNan), map("isinf", "BT", Op::IsInf),
+      map("floatBitsToInt", "IT", Op::FBits), map("intBitsToFloat", "TI", Op::BitsF),
+      // Geometric.
+      special("length", "fT", Lower::Length), special("distance", "fTT", Lower::Distance),
+      special("dot", "fTT", Lower::Dot), special("cross", "333", Lower::Cross),
+      special("normalize", "TT", Lower::Normalize),
+      special("faceforward", "TTTT", Lower::FaceForward),
+      special("reflect", "TTT", Lower::Reflect), special("refract", "TTTf", Lower::Refract),
+      // Matrix.
+      map("matrixCompMult", "MMM", Op::FMul), special("outerProduct", "Mrc", Lower::OuterProduct),
+      special("transpose", "NM", Lower::Transpose),
+      special("determinant", "fS", Lower::Determinant), special("inverse", "SS", Lower::Inverse),
+      // Vector relational.
+      map("lessThan", "ZVV", Op::FLt), map("lessThan", "ZJJ", Op::ILt),
+      map("lessThanEqual", "ZVV", Op::FLe), map("lessThanEqual", "ZJJ", Op::ILe),
+      map("greaterThan", "ZVV", Op::FGt), map("greaterThan", "ZJJ", Op::IGt),
+      map("greaterThanEqual", "ZVV", Op::FGe), map("greaterThanEqual", "ZJJ", Op::IGe),
+      map("equal", "ZVV", Op::FEq), map("equal", "ZJJ", Op::IEq), map("equal", "ZZZ", Op::BEq),
+      map("notEqual", "ZVV", Op::FNe), map("notEqual", "ZJJ", Op::INe),
+      map("notEqual", "ZZZ", Op::BXor), special("any", "bZ", Lower::Any),
+      special("all", "bZ", Lower::All), map("not", "ZZ", Op::BNot),
+      // Derivatives.
+      special("dFdx", "TT", Lower::Map, Op::DFdx, false),
+      special("dFdy", "TT", Lower::Map, Op::DFdy, false),
+      special("fwidth", "TT", Lower::Fwidth, Op::Mov, false),
+      // Texture building blocks.
+      map("pulse", "TTTT", Op::Pulse), map("pulse", "TffT", Op::Pulse),
+      map("boxstep", "TTTT", Op::Boxstep), map("boxstep", "TffT", Op::Boxstep),
+      map("bias", "TTT", Op::Bias), map("bias", "TfT", Op::Bias), map("gain", "TTT", Op::Gain),
+      map("gain", "TfT", Op::Gain), map("gammacorrect", "TTT", Op::GammaCorrect),
+      map("gammacorrect", "TfT", Op::GammaCorrect),
+      special("filteredstep", "TTT", Lower::FilteredStep, Op::FilteredStep, false),
+      special("filteredstep", "TfT", Lower::FilteredStep, Op::FilteredStep, false),
+      special("filteredpulse", "TTTT", Lower::FilteredPulse, Op::FilteredPulse, false),
+      special("filteredpulse", "TffT", Lower::FilteredPulse, Op::FilteredPulse, false),
+      // Noise.
+      noise("noise", "fT", gradient), noise("noise", "fTi", gradient),
+      noise("dnoise", "TT", dgradient), noise("dnoise", "TTi", dgradient),
+      noise("vnoise", "fT", value), noise("vnoise", "fTi", value),
+      noise("vlnoise", "fT", value_linear), noise("vlnoise", "fTi", value_linear),
+      noise("vgnoise", "fTf", value_gradient), noise("vgnoise", "fTfi", value_gradient),
+      noise("snoise", "fT", simplex, 2), noise("snoise", "fTi", simplex, 2),
+      noise("wnoise", "fT", white), noise("wnoise", "fTi", white),
+      noise("cellular", "fT", cellular), noise("cellular", "fTi", cellular),
+      noise("cellular2", "2T", cellular2), noise("cellular2", "2Ti", cellular2),
+      noise("cellid", "fT", cellid), noise("cellid", "fTi", cellid),
+      noise("cellhash", "fT", cellhash), noise("cellhash", "fTi", cellhash),
+      noise("pnoise", "fTT", periodic), noise("pnoise", "fTI", periodic),
+      noise("pnoise", "fTTi", periodic), noise("pnoise", "fTIi", periodic),
+      noise("fbm", "fT", fbm), noise("fbm", "fTf", fbm), noise("fbm", "fTfff", fbm),
+      noise("turbulence", "fT", turbulence), noise("turbulence", "fTf", turbulence),
+      noise("turbulence", "fTfff", turbulence),
+      noise("ridged", "fT", ridged), noise("ridged", "fTf", ridged),
+      noise("ridged", "fTfff", ridged), noise("ridged", "fTffff", ridged),
+      noise("hybrid", "fT", hybrid), noise("hybrid", "fTf", hybrid),
+      noise("hybrid", "fTfff", hybrid), noise("hybrid", "fTffff", hybrid),
+      noise("dfbm", "TT", dfbm), noise("dfbm", "TTf", dfbm), noise("dfbm", "TTfff", dfbm),
+      noise("dturbulence", "TT", dturbulence), noise("dturbulence", "TTf", dturbulence),
+      noise("dturbulence", "TTfff", dturbulence),
+      noise("warp", "fTff", warp), noise("warp", "fTffi", warp),
+      noise("vecnoise", "33", vecnoise),
+  };
+  return table;
+}
+
+const std::unordered_map<std::string_view, std::vector<const BuiltinRow*>>& by_name() {
+  static const auto map = [] {
+    std::unordered_map<std::string_view, std::vector<const BuiltinRow*>> m;
+    for (const BuiltinRow& row : rows()) m[row.name].push_back(&row);
+    return m;
+  }();
+  return map;
+}
+
+// The letters of a signature without '&' markers; out[i] says whether letter i is `out`.
+std::string letters(std::string_view sig, std::vector<bool>* out = nullptr) {
+  std::string result;
+  bool pending = false;
+  for (char c : sig) {
+    if (c == '&') {
+      pending = true;
+      continue;
+    }
+    result += c;
+    if (out) out->push_back(pending);
+    pending = false;
+  }
+  return result;
+}
+
+std::string_view generic_name(char letter) {
+  switch (letter) {
+    case 'T': return "genType";
+    case 'I': return "genIType";
+    case 'B': return "genBType";
+    case 'f': return "float";
+    case 'i': return "int";
+    case 'b': return "bool";
+    case 'V': return "vec";
+    case 'J': return "ivec";
+    case 'Z': return "bvec";
+    case '2': return "vec2";
+    case '3': return "vec3";
+    case '4': return "vec4";
+    case 'M':
+    case 'N':
+    case 'S': return "mat";
+    case 'r':
+    case 'c': return "vec";
+    default: return "?";
+  }
+}
+
+}  // namespace
+
+const std::vector<const BuiltinRow*>& builtin_overloads(std::string_view name) {
+  static const std::vector<const BuiltinRow*> none;
+  const auto& map = by_name();
+  auto it = map.find(name);
+  return it == map.end() ? none : it->second;
+}
+
+bool is_builtin_name(std::string_view name) { return by_name().count(name) > 0; }
+
+int builtin_param_count(const BuiltinRow& row) {
+  return static_cast<int>(letters(row.signature).size()) - 1;
+}
+
+Type builtin_type(const BuiltinRow& row, int index, const BuiltinShape& s, bool* is_out) {
+  std::vector<bool> outs;
+  const std::string sig = letters(row.signature, &outs);
+  const auto at = static_cast<std::size_t>(index + 1);
+  if (is_out) *is_out = outs[at];
+  switch (sig[at]) {
+    case 'T':
+    case 'V': return Type::vector(Base::Float, s.n);
+    case 'I':
+    case 'J': return Type::vector(Base::Int, s.n);
+    case 'B':
+    case 'Z': return Type::vector(Base::Bool, s.n);
+    case 'f': return Type::scalar(Base::Float);
+    case 'i': return Type::scalar(Base::Int);
+    case 'b': return Type::scalar(Base::Bool);
+    case '2': return Type::vector(Base::Float, 2);
+    case '3': return Type::vector(Base::Float, 3);
+    case '4': return Type::vector(Base::Float, 4);
+    case 'M': return Type::matrix(s.cols, s.rows);
+    case 'N': return Type::matrix(s.rows, s.cols);
+    case 'S': return Type::matrix(s.n, s.n);
+    case 'r': return Type::vector(Base::Float, s.rows);
+    case 'c': return Type::vector(Base::Float, s.cols);
+    default: return Type::error();
+  }
+}
+
+std::vector<BuiltinShape> builtin_shapes(const BuiltinRow& row, bool ignore_min_n) {
+  const std::string sig = letters(row.signature);
+  bool generic = false, vector_only = false, matrix = false, square = false;
+  for (char c : sig) {
+    if (c == 'T' || c == 'I' || c == 'B') generic = true;
+    if (c == 'V' || c == 'J' || c == 'Z') vector_only = generic = true;
+    if (c == 'M' || c == 'N' || c == 'r' || c == 'c') matrix = true;
+    if (c == 'S') square = true;
+  }
+  std::vector<BuiltinShape> shapes;
+  if (matrix) {
+    for (int cols = 2; cols <= 4; ++cols)
+      for (int rows = 2; rows <= 4; ++rows) shapes.push_back(BuiltinShape{1, cols, rows});
+  } else if (square) {
+    for (int n = 2; n <= 4; ++n) shapes.push_back(BuiltinShape{n, 0, 0});
+  } else if (generic) {
+    const int lo = vector_only ? 2 : (ignore_min_n ? 1 : row.min_n);
+    for (int n = lo; n <= 4; ++n) shapes.push_back(BuiltinShape{n, 0, 0});
+  } else {
+    shapes.push_back(BuiltinShape{});
+  }
+  return shapes;
+}
+
+std::string builtin_generic_signature(const BuiltinRow& row) {
+  std::vector<bool> outs;
+  const std::string sig = letters(row.signature, &outs);
+  std::string text = std::string(generic_name(sig[0])) + " " + std::string(row.name) + "(";
+  for (std::size_t i = 1; i < sig.size(); ++i) {
+    if (i > 1) text += ", ";
+    if (outs[i]) text += "out ";
+    text += generic_name(sig[i]);
+  }
+  return text + ")";
+}
+
+}  // namespace proctex::lang::detail

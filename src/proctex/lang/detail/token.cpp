@@ -1,0 +1,34 @@
+#include "proctex/lang/detail/token.h"
+
+namespace proctex::lang::detail {
+
+std::string_view spelling(Tok kind) {
+  switch (kind) {
+    case Tok::End: return "end of file";
+    case Tok::Identifier: return "identifier";
+    case Tok::IntLiteral: return "integer literal";
+    case Tok::FloatLiteral: return "floating-point literal";
+#define PROCTEX_LANG_TOK_CASE(id, text) \
+  case Tok::id: return text;
+      PROCTEX_LANG_PUNCTUATORS(PROCTEX_LANG_TOK_CASE) PROCTEX_LANG_KEYWORDS(PROCTEX_LANG_TOK_CASE)
+#undef PROCTEX_LANG_TOK_CASE
+  }
+  return "?";
+}
+
+std::string describe(Tok kind) {
+  if (kind == Tok::End || kind == Tok::Identifier || kind == Tok::IntLiteral ||
+      kind == Tok::FloatLiteral)
+    return std::string(spelling(kind));
+  return "'" + std::string(spelling(kind)) + "'";
+}
+
+bool is_type_keyword(Tok kind) {
+  return kind >= Tok::KwVoid && kind <= Tok::KwMat4x4;
+}
+
+bool is_precision_qualifier(Tok kind) {
+  return kind == Tok::KwHighp || kind == Tok::KwMediump || kind == Tok::KwLowp;
+}
+
+}  // namespace proctex::lang::detail

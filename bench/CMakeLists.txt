@@ -8,3 +8,7 @@ add_executable(noise_bench noise_bench.cpp)
 target_include_directories(noise_bench SYSTEM PRIVATE ${LIBNOISE_INCLUDE_DIR}/libnoise)
 target_link_libraries(noise_bench PRIVATE proctex::noise benchmark::benchmark ${LIBNOISE_LIBRARY}
   proctex_options)
+
+# The PTL VM's cost per lane-instruction (no baseline).
+add_executable(vm_bench vm_bench.cpp)
+target_link_libraries(vm_bench PRIVATE proctex::vm benchmark::benchmark proctex_options)

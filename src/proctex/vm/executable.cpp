@@ -212,9 +212,10 @@ std::shared_ptr<const Decoded> decode(ir::Program program) {
   for (std::size_t r = 0; r < p.regs.size(); ++r) needs_plane[r] = !d->uniform[r];
   for (const DecodedInstruction& in : d->code)
     if (!in.uniform) mark_plane_reads(*d, in, needs_plane);
-  d->plane.assign(p.regs.size(), detail::kNoPlane);
-  for (std::size_t r = 0; r < p.regs.size(); ++r)
-    if (needs_plane[r]) d->plane[r] = d->plane_count++;
+  std::vector<ir::Reg> loaded = d->zero_at_start;
+  for (const ir::InputBinding& input : p.inputs) loaded.push_back(input.reg);
+  for (const ir::Parameter& param : p.params) loaded.insert(loaded.end(), param.regs.begin(), param.regs.end());
+  d->plane = detail::assign_planes(p, label_pc, needs_plane, loaded, &d->plane_count);
 
   for (const ir::InputBinding& input : p.inputs)
     d->inputs.push_back({input.reg, input_source(input.name), input.component});

@@ -489,6 +489,10 @@ class RandomProgram {
     const int length = 6 + static_cast<int>(next() % 10);
     for (int k = 0; k < length; ++k) {
       const std::uint32_t choice = next() % 10;
+      if (choice == 1 && depth < 2) {
+        loop(mask, depth);
+        continue;
+      }
       if (choice == 0 && depth < 3) {
         const Reg inner = b_.op(Op::BAnd, {mask, pick(bools_)});
         const auto end = b_.p.add_label();
@@ -511,6 +515,25 @@ class RandomProgram {
         pool.push_back(value);
       }
     }
+  }
+
+  // for (i = 0; i < n; ++i) { block } with a per-lane trip count n in [0, 4]: the body's
+  // updates of outer registers are carried around the loop under the loop's mask.
+  void loop(Reg mask, int depth) {
+    const Reg n = b_.op(Op::IAnd, {pick(ints_), b_.constant_int(3)});
+    const Reg i = b_.constant_int(0);
+    const Reg active = b_.op(Op::BAnd, {mask, b_.constant_bool(true)});
+    const auto id = b_.p.add_loop();
+    const auto top = b_.p.add_label(), exit = b_.p.add_label();
+    b_.p.emit(Op::LoopBegin, {}, {}, id);
+    b_.p.emit(Op::Label, {}, {}, top);
+    b_.p.emit(Op::LoopTick, {}, {}, id);
+    b_.assign(Op::BAnd, active, {active, b_.op(Op::ILe, {i, n})});
+    b_.p.emit(Op::BranchNone, {}, {active}, exit);
+    block(active, depth + 1);
+    b_.assign(Op::Sel, i, {active, b_.op(Op::IAdd, {i, b_.constant_int(1)}), i});
+    b_.p.emit(Op::Jump, {}, {}, top);
+    b_.p.emit(Op::Label, {}, {}, exit);
   }
 
   std::uint32_t next() { return static_cast<std::uint32_t>(rng_()); }

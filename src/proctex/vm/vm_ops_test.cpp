@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "proctex/base/cpu.h"
 #include "proctex/vm/detail/batch_kernels.h"
 #include "proctex/vm/detail/scalar_ops.h"
 #include "proctex/vm/vm_test_util.h"
@@ -266,6 +267,7 @@ TEST(VmOps, EvaluateConstantRefusesWhatItCannotFold) {
 std::vector<std::uint32_t> sample_values(char type, std::size_t count, std::mt19937& rng) {
   std::vector<std::uint32_t> v;
   if (type == 'f') {
+    for (std::uint32_t signalling : {0x7fa00001u, 0xffa5a637u}) v.push_back(signalling);
     for (float f : {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, 2.5f, -2.5f, 3.5f, kInf, -kInf, kNaN,
                     1e-40f, -1e-40f, 1e30f, -1e30f, 8388608.5f, 3e9f, -3e9f, 0.25f, 7.0f, -3.0f})
       v.push_back(bits(f));
@@ -309,8 +311,7 @@ TEST(VmOps, EveryLaneOpHasALaneFunctionAndAKernel) {
 
 // The vectorised kernel loop, the lane function and evaluate_constant give the same bits on
 // every lane, for every op.
-TEST(VmOps, KernelsMatchLaneFunctionsAndEvaluateConstant) {
-  std::mt19937 rng(7);
+void check_kernels(Isa isa, std::mt19937& rng) {
   constexpr std::size_t n = 301;  // not a multiple of any vector width
   for (Op op : lane_ops()) {
     const auto& info = ir::op_info(op);
@@ -322,7 +323,7 @@ TEST(VmOps, KernelsMatchLaneFunctionsAndEvaluateConstant) {
     std::vector<const std::uint32_t*> pointers;
     for (auto& s : src) pointers.push_back(s.data());
     std::vector<std::uint32_t> out(n);
-    detail::batch_kernel(op)(out.data(), pointers.data(), n);
+    detail::batch_kernel(op, isa)(out.data(), pointers.data(), n);
     ir::Program program;
     ir::Instruction in{op, {0}, std::vector<Reg>(src.size(), 0), 0, {}};
     for (std::size_t i = 0; i < n; ++i) {
@@ -331,10 +332,16 @@ TEST(VmOps, KernelsMatchLaneFunctionsAndEvaluateConstant) {
       std::uint32_t folded = 0;
       ASSERT_TRUE(evaluate_constant(program, in, std::span(lane_src, src.size()), {&folded, 1}));
       const std::uint32_t lane = detail::lane_op(op).function(lane_src);
-      ASSERT_EQ(out[i], lane) << info.name << " lane " << i;
+      ASSERT_EQ(out[i], lane) << info.name << " lane " << i << " " << isa_name(isa);
       ASSERT_EQ(folded, lane) << info.name << " lane " << i;
     }
   }
+}
+
+TEST(VmOps, KernelsMatchLaneFunctionsAndEvaluateConstant) {
+  std::mt19937 rng(7);
+  check_kernels(Isa::Generic, rng);
+  check_kernels(detect_isa(), rng);  // the AVX2 loops where the CPU has AVX2
 }
 
 // In place (dst = a source) the kernels still compute lane by lane.

@@ -8,9 +8,12 @@ namespace proctex::vm::detail {
 namespace {
 
 // One loop per arity; the source pointers are copied into locals so that the compiler knows
-// that stores to dst cannot change them.
+// that stores to dst cannot change them. Always inlined into the per-ISA entry points below,
+// so that each is vectorised for its instruction set.
 template <auto F>
-void lane_loop(std::uint32_t* dst, const std::uint32_t* const* src, std::size_t n) {
+[[gnu::always_inline]] inline void lane_loop_body(std::uint32_t* dst,
+                                                  const std::uint32_t* const* src,
+                                                  std::size_t n) {
   using L = Lane<F>;
   if constexpr (L::arity == 1) {
     const std::uint32_t* a = src[0];
@@ -28,13 +31,29 @@ void lane_loop(std::uint32_t* dst, const std::uint32_t* const* src, std::size_t 
   }
 }
 
+template <auto F>
+void lane_loop(std::uint32_t* dst, const std::uint32_t* const* src, std::size_t n) {
+  lane_loop_body<F>(dst, src, n);
+}
+
+// The same loop compiled for AVX2 through GCC's target attribute (not per-file -mavx2 flags):
+// the inline helpers it calls are inlined into it, and any out-of-line copy of them stays
+// baseline x86-64 code, so no AVX2 instruction can leak into code that runs on older CPUs.
+// Every op involved is exactly rounded (no FMA: -ffp-contract=off), so the bits do not change.
+template <auto F>
+[[gnu::target("avx2")]] void lane_loop_avx2(std::uint32_t* dst, const std::uint32_t* const* src,
+                                            std::size_t n) {
+  lane_loop_body<F>(dst, src, n);
+}
+
 }  // namespace
 
-BatchKernel batch_kernel(ir::Op op) {
+BatchKernel batch_kernel(ir::Op op, Isa isa) {
+  const bool avx2 = isa != Isa::Generic;
   switch (op) {
 #define PROCTEX_VM_KERNEL_CASE(id, fn) \
   case ir::Op::id:                     \
-    return &lane_loop<&lane::fn>;
+    return avx2 ? &lane_loop_avx2<&lane::fn> : &lane_loop<&lane::fn>;
     PROCTEX_VM_LANE_OPS(PROCTEX_VM_KERNEL_CASE)
 #undef PROCTEX_VM_KERNEL_CASE
     default:

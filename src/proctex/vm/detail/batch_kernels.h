@@ -5,14 +5,16 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "proctex/base/cpu.h"
 #include "proctex/ir/ops.h"
 
 namespace proctex::vm::detail {
 
 using BatchKernel = void (*)(std::uint32_t* dst, const std::uint32_t* const* src, std::size_t n);
 
-// The loop for a lane op (scalar_ops.h PROCTEX_VM_LANE_OPS); nullptr for other ops.
-BatchKernel batch_kernel(ir::Op op);
+// The loop for a lane op (scalar_ops.h PROCTEX_VM_LANE_OPS) on an instruction set (AVX-512
+// CPUs get the AVX2 loops); nullptr for other ops. Every ISA gives the same bits.
+BatchKernel batch_kernel(ir::Op op, Isa isa = active_isa());
 
 // dst[i] = value for i in [0, n).
 void fill_plane(std::uint32_t* dst, std::uint32_t value, std::size_t n);

@@ -1,6 +1,12 @@
 #include "proctex/vm/detail/register_analysis.h"
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
+#include <functional>
+#include <queue>
+
+#include "proctex/vm/detail/decoded.h"
 
 namespace proctex::vm::detail {
 namespace {
@@ -17,6 +23,20 @@ class RegSet {
   void insert(ir::Reg r) { words_[r / 64] |= 1ull << (r % 64); }
   void intersect(const RegSet& other) {
     for (std::size_t i = 0; i < words_.size(); ++i) words_[i] &= other.words_[i];
+  }
+  void unite(const RegSet& other) {
+    for (std::size_t i = 0; i < words_.size(); ++i) words_[i] |= other.words_[i];
+  }
+  // this = uses | (this & ~defs)
+  void transfer(const RegSet& uses, const RegSet& defs) {
+    for (std::size_t i = 0; i < words_.size(); ++i)
+      words_[i] = uses.words_[i] | (words_[i] & ~defs.words_[i]);
+  }
+  template <typename F>
+  void for_each(F f) const {
+    for (std::size_t i = 0; i < words_.size(); ++i)
+      for (std::uint64_t w = words_[i]; w; w &= w - 1)
+        f(static_cast<ir::Reg>(i * 64 + static_cast<std::size_t>(std::countr_zero(w))));
   }
   bool operator==(const RegSet&) const = default;
 
@@ -148,6 +168,96 @@ std::vector<ir::Reg> maybe_read_unassigned(const ir::Program& program,
     }
   }
   return result;
+}
+
+std::vector<std::uint32_t> assign_planes(const ir::Program& program,
+                                         const std::vector<std::uint32_t>& label_pc,
+                                         const std::vector<std::uint8_t>& needs_plane,
+                                         const std::vector<ir::Reg>& loaded,
+                                         std::uint32_t* plane_count) {
+  const std::size_t regs = program.regs.size(), n = program.code.size();
+  const std::vector<Block> blocks = basic_blocks(program, label_pc);
+
+  // Liveness, backwards: live_in = uses | (live_out & ~defs), live_out = union of successors'
+  // live_in, and at the end the outputs and the discard register.
+  RegSet live_at_end(regs, false);
+  for (const ir::Output& output : program.outputs)
+    for (ir::Reg r : output.regs) live_at_end.insert(r);
+  if (program.discard) live_at_end.insert(*program.discard);
+  std::vector<RegSet> uses(blocks.size(), RegSet(regs, false)), defs = uses;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    for (std::size_t pc = blocks[b].begin; pc < blocks[b].end; ++pc) {
+      for (ir::Reg r : program.code[pc].src)
+        if (!defs[b].contains(r)) uses[b].insert(r);
+      for (ir::Reg r : program.code[pc].dst) defs[b].insert(r);
+    }
+  }
+  auto falls_off_end = [&](std::size_t b) {
+    return blocks[b].end == n && program.code[n - 1].op != ir::Op::Jump;
+  };
+  std::vector<RegSet> live_in(blocks.size(), RegSet(regs, false)), live_out = live_in;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t b = blocks.size(); b-- > 0;) {
+      RegSet out = falls_off_end(b) ? live_at_end : RegSet(regs, false);
+      for (std::size_t next : blocks[b].next) out.unite(live_in[next]);
+      RegSet in = out;
+      in.transfer(uses[b], defs[b]);
+      if (!(in == live_in[b]) || !(out == live_out[b])) {
+        live_in[b] = std::move(in);
+        live_out[b] = std::move(out);
+        changed = true;
+      }
+    }
+  }
+
+  // The hull of the positions where each register is live, written or read: position 0 is
+  // the loading before the first instruction, pc + 1 the instruction at pc, n + 1 the outputs.
+  constexpr std::size_t kNever = ~std::size_t{0};
+  std::vector<std::size_t> first(regs, kNever), last(regs, 0);
+  auto touch = [&](ir::Reg r, std::size_t position) {
+    first[r] = std::min(first[r], position);
+    last[r] = std::max(last[r], position);
+  };
+  for (ir::Reg r : loaded) touch(r, 0);
+  for (std::size_t pc = 0; pc < n; ++pc) {
+    for (ir::Reg r : program.code[pc].src) touch(r, pc + 1);
+    for (ir::Reg r : program.code[pc].dst) touch(r, pc + 1);
+  }
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    live_in[b].for_each([&](ir::Reg r) { touch(r, blocks[b].begin + 1); });
+    live_out[b].for_each([&](ir::Reg r) { touch(r, blocks[b].end); });
+  }
+  live_at_end.for_each([&](ir::Reg r) { touch(r, n + 1); });
+
+  // Linear scan over the hulls: a register takes a plane whose last holder's hull ended before
+  // its own begins.
+  std::vector<ir::Reg> order;
+  for (std::size_t r = 0; r < regs; ++r)
+    if (needs_plane[r]) order.push_back(static_cast<ir::Reg>(r));
+  for (ir::Reg r : order)
+    if (first[r] == kNever) first[r] = last[r] = 0;  // never touched: any plane will do
+  std::stable_sort(order.begin(), order.end(),
+                   [&](ir::Reg a, ir::Reg b) { return first[a] < first[b]; });
+  using Busy = std::pair<std::size_t, std::uint32_t>;  // (hull end, plane)
+  std::priority_queue<Busy, std::vector<Busy>, std::greater<>> busy;
+  std::vector<std::uint32_t> free_planes;
+  std::vector<std::uint32_t> plane(regs, kNoPlane);
+  *plane_count = 0;
+  for (ir::Reg r : order) {
+    while (!busy.empty() && busy.top().first < first[r]) {
+      free_planes.push_back(busy.top().second);
+      busy.pop();
+    }
+    if (free_planes.empty()) {
+      plane[r] = (*plane_count)++;
+    } else {
+      plane[r] = free_planes.back();
+      free_planes.pop_back();
+    }
+    busy.push({last[r], plane[r]});
+  }
+  return plane;
 }
 
 }  // namespace proctex::vm::detail

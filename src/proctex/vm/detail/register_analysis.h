@@ -17,4 +17,15 @@ std::vector<std::uint8_t> effective_uniform(const ir::Program& program);
 std::vector<ir::Reg> maybe_read_unassigned(const ir::Program& program,
                                            const std::vector<std::uint32_t>& label_pc);
 
+// A plane index for every register with needs_plane[r] (kNoPlane elsewhere), registers that
+// are never live at the same time sharing one, so that the planes stay in the L1 cache.
+// `loaded` registers are written before the first instruction (inputs, parameters, zeroed
+// ones). Two registers of one instruction never share (a destination never overlaps another
+// register's source). Returns the number of planes in *plane_count.
+std::vector<std::uint32_t> assign_planes(const ir::Program& program,
+                                         const std::vector<std::uint32_t>& label_pc,
+                                         const std::vector<std::uint8_t>& needs_plane,
+                                         const std::vector<ir::Reg>& loaded,
+                                         std::uint32_t* plane_count);
+
 }  // namespace proctex::vm::detail

@@ -39,11 +39,15 @@ inline float fneg(float a) { return -a; }
 inline float fabs(float a) { return std::fabs(a); }
 // 1 for x > 0, -1 for x < 0, 0 otherwise (also for -0 and NaN).
 inline float fsign(float a) { return a > 0.0f ? 1.0f : (a < 0.0f ? -1.0f : 0.0f); }
-inline float floor(float a) { return std::floor(a); }
-inline float ceil(float a) { return std::ceil(a); }
+// floor, ceil, trunc and round give NaNs quieted (a + a): the SSE4.1/AVX rounding instruction
+// quiets a signalling NaN, the plain x86-64 expansion returns it unchanged, and the executors
+// must agree on every bit whichever code the compiler picks.
+inline float quiet_if_nan(float a, float rounded) { return a != a ? a + a : rounded; }
+inline float floor(float a) { return quiet_if_nan(a, std::floor(a)); }
+inline float ceil(float a) { return quiet_if_nan(a, std::ceil(a)); }
 inline float fract(float a) { return a - std::floor(a); }
-inline float trunc(float a) { return std::trunc(a); }
-inline float round(float a) { return std::round(a); }  // half away from zero
+inline float trunc(float a) { return quiet_if_nan(a, std::trunc(a)); }
+inline float round(float a) { return quiet_if_nan(a, std::round(a)); }  // half away from zero
 // Half to even: below 2^23, |x| + 2^23 has no fraction bits left, so the addition rounds |x| to
 // an integer in the default rounding mode (nearest, ties to even); from 2^23 on every float is
 // an integer. Written out (rather than std::rint) so that the loop vectorises on plain x86-64.

@@ -1,6 +1,6 @@
 // The VM's cost per lane and instruction: long chains of float ops on varying registers run by
-// the batched executor (and, for scale, by the scalar reference), reported as ns per
-// lane-instruction. Single-threaded.
+// the batched executor (and, for scale, by the scalar reference), reported as the time per
+// lane-instruction (the counter time/lane-instr). Single-threaded.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -62,11 +62,13 @@ struct Shading {
   }
 };
 
+// "time/lane-instr": seconds per lane and instruction, printed with an SI prefix (e.g.
+// "70p" is 70 ps = 0.07 ns); in JSON output, seconds.
 void report(benchmark::State& state, std::size_t lanes, int instructions) {
   const double lane_instructions =
       static_cast<double>(state.iterations()) * static_cast<double>(lanes) * instructions;
-  state.counters["ns/lane-instr"] = benchmark::Counter(
-      lane_instructions * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time/lane-instr"] = benchmark::Counter(
+      lane_instructions, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Arg: chain length (instructions per lane).

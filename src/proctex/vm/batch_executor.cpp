@@ -20,7 +20,7 @@ using detail::Exec;
 using detail::kNoPlane;
 
 struct BatchExecutor::State {
-  const Executable* executable;
+  Executable executable;  // a copy: shares the decoded program
   const detail::Decoded* d;
   const ParameterValues* parameters;
   ExecOptions options;
@@ -65,8 +65,8 @@ struct BatchExecutor::State {
 };
 
 BatchExecutor::State::State(const Executable& e, const ParameterValues& p, ExecOptions o)
-    : executable(&e),
-      d(&e.decoded()),
+    : executable(e),
+      d(&executable.decoded()),
       parameters(&p),
       options(o),
       slots(d->program.regs.size(), 0),
@@ -296,7 +296,9 @@ void BatchExecutor::State::run_spline(const DecodedInstruction& in) {
 
 BatchExecutor::BatchExecutor(const Executable& executable, const ParameterValues& parameters,
                              ExecOptions options)
-    : state_(std::make_unique<State>(executable, parameters, options)) {}
+    : state_(std::make_unique<State>(executable, parameters, options)) {
+  detail::check_parameters(executable, parameters);
+}
 BatchExecutor::~BatchExecutor() = default;
 BatchExecutor::BatchExecutor(BatchExecutor&&) noexcept = default;
 BatchExecutor& BatchExecutor::operator=(BatchExecutor&&) noexcept = default;
@@ -304,14 +306,14 @@ BatchExecutor& BatchExecutor::operator=(BatchExecutor&&) noexcept = default;
 void BatchExecutor::run(const ShadingBatch& batch, const OutputBatch& out) {
   State& s = *state_;
   detail::check_batch(batch);
-  const std::vector<const ir::Output*> named = detail::named_outputs(*s.executable, out);
+  const std::vector<const ir::Output*> named = detail::named_outputs(s.executable, out);
   s.quads = batch.quads;
   for (std::size_t offset = 0; offset < batch.count; offset += kBatchLanes) {
     s.n = std::min(kBatchLanes, batch.count - offset);
     s.load(batch, offset);
     s.execute();
-    detail::store_outputs(*s.d, named, batch, out, offset, s.n, [&s](ir::Reg r, std::size_t lane) {
-      return s.uniform(r) ? s.slots[r] : s.plane(r)[lane];
+    detail::store_outputs(*s.d, named, batch, out, offset, s.n, [&s](ir::Reg r) {
+      return s.uniform(r) ? detail::Column{&s.slots[r], 0} : detail::Column{s.plane(r), 1};
     });
   }
 }

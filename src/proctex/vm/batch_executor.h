@@ -13,8 +13,10 @@ namespace proctex::vm {
 
 class BatchExecutor {
  public:
-  // Keeps references to both: they must outlive the executor. One executor per thread (it owns
-  // its registers and noise cache); many may share one Executable.
+  // Shares the executable's decoded program and keeps a reference to `parameters`, which must
+  // outlive the executor (set values between runs; each run reads them afresh) and belong to
+  // the same Executable (else std::invalid_argument). One executor per thread: it owns its
+  // registers and noise cache; many may share one Executable.
   BatchExecutor(const Executable& executable, const ParameterValues& parameters,
                 ExecOptions options = {});
   ~BatchExecutor();

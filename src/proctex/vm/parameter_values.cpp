@@ -7,17 +7,17 @@
 
 namespace proctex::vm {
 
-ParameterValues::ParameterValues(const Executable& executable) : executable_(&executable) {
+ParameterValues::ParameterValues(const Executable& executable) : executable_(executable) {
   reset();
 }
 
 void ParameterValues::reset() {
   values_.clear();
-  for (const ir::Parameter& param : executable_->program().params) values_.push_back(param.defaults);
+  for (const ir::Parameter& param : executable_.program().params) values_.push_back(param.defaults);
 }
 
 std::size_t ParameterValues::index_of(std::string_view name) const {
-  const auto& params = executable_->program().params;
+  const auto& params = executable_.program().params;
   for (std::size_t i = 0; i < params.size(); ++i)
     if (params[i].name == name) return i;
   std::string known;
@@ -29,7 +29,7 @@ std::size_t ParameterValues::index_of(std::string_view name) const {
 
 void ParameterValues::set_bits(std::string_view name, std::span<const std::uint32_t> bits) {
   const std::size_t index = index_of(name);
-  const ir::Parameter& param = executable_->program().params[index];
+  const ir::Parameter& param = executable_.program().params[index];
   if (bits.size() != param.regs.size()) {
     throw UserError("parameter '" + param.name + "' (" + param.type + ") has " +
                     std::to_string(param.regs.size()) + " components, got " +
@@ -39,7 +39,7 @@ void ParameterValues::set_bits(std::string_view name, std::span<const std::uint3
 }
 
 void ParameterValues::set(std::string_view name, std::span<const double> values) {
-  const ir::Parameter& param = executable_->program().params[index_of(name)];
+  const ir::Parameter& param = executable_.program().params[index_of(name)];
   std::vector<std::uint32_t> bits;
   for (std::size_t c = 0; c < values.size() && c < param.regs.size(); ++c) {
     const double v = values[c];
@@ -47,7 +47,7 @@ void ParameterValues::set(std::string_view name, std::span<const double> values)
       throw UserError("parameter '" + param.name + "' (" + param.type + "): " +
                       std::to_string(v) + " " + why);
     };
-    switch (executable_->program().regs[param.regs[c]].type) {
+    switch (executable_.program().regs[param.regs[c]].type) {
       case ir::Type::Float:
         bits.push_back(std::bit_cast<std::uint32_t>(static_cast<float>(v)));
         break;

@@ -32,12 +32,12 @@ class ParameterValues {
   std::span<const std::uint32_t> bits(std::string_view name) const;
   // Per parameter of program().params, in order: the bits of its components.
   const std::vector<std::vector<std::uint32_t>>& all_bits() const { return values_; }
-  const Executable& executable() const { return *executable_; }
+  const Executable& executable() const { return executable_; }
 
  private:
   std::size_t index_of(std::string_view name) const;
 
-  const Executable* executable_;
+  Executable executable_;  // a copy: shares the decoded program
   std::vector<std::vector<std::uint32_t>> values_;
 };
 

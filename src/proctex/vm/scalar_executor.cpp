@@ -17,7 +17,7 @@ using detail::DecodedInstruction;
 using detail::Exec;
 
 struct ScalarExecutor::State {
-  const Executable* executable;
+  Executable executable;  // a copy: shares the decoded program
   const detail::Decoded* d;
   const ParameterValues* parameters;
   ExecOptions options;
@@ -29,8 +29,8 @@ struct ScalarExecutor::State {
   std::vector<float> knots;  // scratch
 
   State(const Executable& e, const ParameterValues& p, ExecOptions o)
-      : executable(&e),
-        d(&e.decoded()),
+      : executable(e),
+        d(&executable.decoded()),
         parameters(&p),
         options(o),
         regs(d->program.regs.size() * 4),
@@ -142,7 +142,9 @@ void ScalarExecutor::State::execute() {
 
 ScalarExecutor::ScalarExecutor(const Executable& executable, const ParameterValues& parameters,
                                ExecOptions options)
-    : state_(std::make_unique<State>(executable, parameters, options)) {}
+    : state_(std::make_unique<State>(executable, parameters, options)) {
+  detail::check_parameters(executable, parameters);
+}
 ScalarExecutor::~ScalarExecutor() = default;
 ScalarExecutor::ScalarExecutor(ScalarExecutor&&) noexcept = default;
 ScalarExecutor& ScalarExecutor::operator=(ScalarExecutor&&) noexcept = default;
@@ -150,13 +152,13 @@ ScalarExecutor& ScalarExecutor::operator=(ScalarExecutor&&) noexcept = default;
 void ScalarExecutor::run(const ShadingBatch& batch, const OutputBatch& out) {
   State& s = *state_;
   detail::check_batch(batch);
-  const std::vector<const ir::Output*> named = detail::named_outputs(*s.executable, out);
+  const std::vector<const ir::Output*> named = detail::named_outputs(s.executable, out);
   s.lanes = batch.quads ? 4 : 1;
   for (std::size_t first = 0; first < batch.count; first += s.lanes) {
     s.load(batch, first);
     s.execute();
     detail::store_outputs(*s.d, named, batch, out, first, s.lanes,
-                          [&s](ir::Reg r, std::size_t lane) { return s.reg(r, lane); });
+                          [&s](ir::Reg r) { return detail::Column{&s.reg(r, 0), 1}; });
   }
 }
 

@@ -13,6 +13,7 @@ namespace proctex::vm {
 
 class ScalarExecutor {
  public:
+  // As BatchExecutor's.
   ScalarExecutor(const Executable& executable, const ParameterValues& parameters,
                  ExecOptions options = {});
   ~ScalarExecutor();

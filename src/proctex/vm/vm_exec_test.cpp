@@ -5,7 +5,9 @@
 
 #include <thread>
 
+#include "proctex/base/cpu.h"
 #include "proctex/base/error.h"
+#include "proctex/vm/detail/decoded.h"
 #include "proctex/vm/detail/scalar_ops.h"
 #include "proctex/vm/vm_test_util.h"
 
@@ -221,6 +223,15 @@ TEST(VmExec, DerivativesOnQuads) {
   }
 }
 
+TEST(VmExec, ParametersMustBelongToTheExecutable) {
+  const Executable a(if_else_program()), b(if_else_program());
+  const ParameterValues pb(b);
+  EXPECT_THROW(BatchExecutor(a, pb), std::invalid_argument);
+  EXPECT_THROW(ScalarExecutor(a, pb), std::invalid_argument);
+  const Executable copy = b;  // copies share the decoded program
+  EXPECT_NO_THROW(BatchExecutor(copy, pb));
+}
+
 TEST(VmExec, QuadsNeedACountDivisibleByFour) {
   const Executable exe(if_else_program());
   const ParameterValues params(exe);
@@ -426,6 +437,23 @@ TEST(VmExec, ThreadsShareAnExecutable) {
   for (const Outputs& r : results) expect_same_bits(r, reference, "thread");
 }
 
+// A long chain of temporaries needs a handful of planes, not one per register.
+TEST(VmExec, RegistersThatAreNeverLiveTogetherSharePlanes) {
+  Builder b;
+  Reg x = b.input("P", 0);
+  const Reg y = b.input("P", 1);
+  for (int i = 0; i < 200; ++i) x = b.op(i % 2 ? Op::FMul : Op::FAdd, {x, y});
+  b.color({x, y, x});
+  const Executable exe(b.uniform_marked());
+  EXPECT_LE(exe.decoded().plane_count, 4u);
+  const ParameterValues params(exe);
+  Inputs in(300);
+  const Outputs out = run_both(exe, params, in, 300);
+  float expected = in.P[0][7];
+  for (int i = 0; i < 200; ++i) expected = i % 2 ? expected * in.P[1][7] : expected + in.P[1][7];
+  EXPECT_EQ(out.color[0][7], expected);
+}
+
 TEST(VmExec, MalformedProgramsAreRejected) {
   {
     Builder b;
@@ -557,6 +585,21 @@ TEST(VmExec, RandomProgramsBatchedEqualsScalar) {
         for (int c = 0; c < 4; ++c)
           ASSERT_EQ(bits(part.color[c][i]), bits(reference.color[c][i])) << size << " " << i;
     }
+  }
+}
+
+// The plain x86-64 loops and the AVX2 ones give the same bits on whole programs.
+TEST(VmExec, InstructionSetsAgree) {
+  Inputs in(700, 17);
+  for (std::uint32_t seed = 100; seed < 110; ++seed) {
+    const RandomProgram random(seed);
+    set_active_isa(Isa::Generic);
+    const Executable generic(random.marked());
+    set_active_isa(detect_isa());
+    const Executable best(random.marked());
+    const ParameterValues pg(generic), pb(best);
+    expect_same_bits(run_with<BatchExecutor>(generic, pg, in, 700),
+                     run_with<BatchExecutor>(best, pb, in, 700), "isa");
   }
 }
 

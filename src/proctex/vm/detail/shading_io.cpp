@@ -23,6 +23,12 @@ std::vector<const ir::Output*> named_outputs(const Executable& executable, const
   return named;
 }
 
+void check_parameters(const Executable& executable, const ParameterValues& parameters) {
+  if (&parameters.executable().decoded() != &executable.decoded()) {
+    throw std::invalid_argument("ParameterValues made for another Executable");
+  }
+}
+
 void check_batch(const ShadingBatch& batch) {
   if (batch.quads && batch.count % 4 != 0) {
     throw std::invalid_argument("ShadingBatch: quads need a count divisible by 4, got " +

@@ -4,11 +4,13 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "proctex/vm/batch.h"
 #include "proctex/vm/detail/decoded.h"
 #include "proctex/vm/executable.h"
+#include "proctex/vm/parameter_values.h"
 
 namespace proctex::vm::detail {
 
@@ -43,6 +45,9 @@ inline float input_value(const ShadingBatch& batch, InputSource source, int c, s
 // The program outputs that out.other asks for, in its order; UserError for a name it lacks.
 std::vector<const ir::Output*> named_outputs(const Executable& executable, const OutputBatch& out);
 
+// Parameter values must be made for the executable they are used with.
+void check_parameters(const Executable& executable, const ParameterValues& parameters);
+
 // Checks what the executors assume of a batch (quads need count % 4 == 0).
 void check_batch(const ShadingBatch& batch);
 
@@ -56,38 +61,75 @@ inline float output_value(ir::Type type, std::uint32_t bits) {
   return 0.0f;
 }
 
+// A register's values on the lanes of a chunk: lane l at data[l * stride] (stride 0 for a
+// uniform register held once).
+struct Column {
+  const std::uint32_t* data;
+  std::size_t stride;
+};
+
+// dst[l] = the register's value on lane l as a float, for l in [0, n).
+inline void store_column(ir::Type type, Column column, float* dst, std::size_t n) {
+  if (column.stride == 0) {
+    const float v = output_value(type, column.data[0]);
+    for (std::size_t l = 0; l < n; ++l) dst[l] = v;
+  } else if (type == ir::Type::Float && column.stride == 1) {
+    std::memcpy(dst, column.data, n * sizeof(float));
+  } else {
+    for (std::size_t l = 0; l < n; ++l) dst[l] = output_value(type, column.data[l * column.stride]);
+  }
+}
+
 // Writes the outputs of lanes [0, n), which are lanes [offset, offset + n) of the caller's
-// batch; read(reg, lane) gives a register's bits on a lane.
-template <typename Read>
+// batch; column(reg) gives a register's values on those lanes.
+template <typename ColumnOf>
 void store_outputs(const Decoded& d, const std::vector<const ir::Output*>& named,
                    const ShadingBatch& batch, const OutputBatch& out, std::size_t offset,
-                   std::size_t n, Read read) {
+                   std::size_t n, ColumnOf column) {
   const auto& regs = d.program.regs;
-  auto value = [&](ir::Reg r, std::size_t lane) { return output_value(regs[r].type, read(r, lane)); };
-  for (std::size_t lane = 0; lane < n; ++lane) {
-    const std::size_t i = offset + lane;
-    const bool discarded = d.program.discard && read(*d.program.discard, lane) != 0;
-    for (std::size_t c = 0; c < 4; ++c) {
-      if (!out.color[c]) continue;
-      float v = c == 3 ? 1.0f : 0.0f;
-      if (c < d.color.size()) v = value(d.color[c], lane);
-      out.color[c][i] = discarded ? 0.0f : v;
+  auto store = [&](ir::Reg r, float* dst) { store_column(regs[r].type, column(r), dst + offset, n); };
+  auto fill = [&](float v, float* dst) {
+    for (std::size_t l = 0; l < n; ++l) dst[offset + l] = v;
+  };
+  for (std::size_t c = 0; c < 4; ++c) {
+    if (!out.color[c]) continue;
+    if (c < d.color.size()) {
+      store(d.color[c], out.color[c]);
+    } else {
+      fill(c == 3 ? 1.0f : 0.0f, out.color[c]);
     }
-    for (int c = 0; c < 3; ++c) {
-      if (!out.normal[c]) continue;
-      out.normal[c][i] = static_cast<std::size_t>(c) < d.normal.size()
-                             ? value(d.normal[static_cast<std::size_t>(c)], lane)
-                             : input_value(batch, InputSource::N, c, i);
+  }
+  for (int c = 0; c < 3; ++c) {
+    float* dst = out.normal[c];
+    if (!dst) continue;
+    if (static_cast<std::size_t>(c) < d.normal.size()) {
+      store(d.normal[static_cast<std::size_t>(c)], dst);
+    } else if (const float* n_in = input_array(batch, InputSource::N, c)) {
+      std::memcpy(dst + offset, n_in + offset, n * sizeof(float));
+    } else {
+      fill(input_default(batch, InputSource::N, c), dst);
     }
-    if (out.opacity) {
-      const float v = d.opacity ? value(*d.opacity, lane) : 1.0f;
-      out.opacity[i] = discarded ? 0.0f : v;
+  }
+  if (out.opacity) {
+    if (d.opacity) {
+      store(*d.opacity, out.opacity);
+    } else {
+      fill(1.0f, out.opacity);
     }
-    for (std::size_t k = 0; k < named.size(); ++k) {
-      const std::vector<float*>& planes = out.other[k].planes;
-      for (std::size_t c = 0; c < planes.size() && c < named[k]->regs.size(); ++c)
-        if (planes[c]) planes[c][i] = value(named[k]->regs[c], lane);
+  }
+  if (d.program.discard) {
+    const Column gone = column(*d.program.discard);
+    for (std::size_t l = 0; l < n; ++l) {
+      if (gone.data[l * gone.stride] == 0) continue;
+      for (float* dst : out.color)
+        if (dst) dst[offset + l] = 0.0f;
+      if (out.opacity) out.opacity[offset + l] = 0.0f;
     }
+  }
+  for (std::size_t k = 0; k < named.size(); ++k) {
+    const std::vector<float*>& planes = out.other[k].planes;
+    for (std::size_t c = 0; c < planes.size() && c < named[k]->regs.size(); ++c)
+      if (planes[c]) store(named[k]->regs[c], planes[c]);
   }
 }
 

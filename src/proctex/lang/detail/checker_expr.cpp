@@ -111,7 +111,7 @@ Type Checker::ident(Expr& e, Usage usage) {
     return Type::error();
   }
   e.var = var;
-  e.is_const = var->const_value.has_value();
+  e.is_const = var->storage == Storage::Const && var->const_value.has_value();
   e.lvalue = var->storage == Storage::Local || var->storage == Storage::Output ||
              var->storage == Storage::Param;
   if (usage != Usage::Defer) apply_usage(e, usage);

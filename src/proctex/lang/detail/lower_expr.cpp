@@ -209,7 +209,7 @@ Value Lowerer::expr(const Expr& e) {
       return Value{e.type, {float_constant(static_cast<float>(e.float_value))}};
     case ExprKind::BoolLit: return Value{e.type, {bool_constant(e.bool_value)}};
     case ExprKind::Ident: {
-      if (e.var->const_value) {
+      if (e.var->storage == Storage::Const && e.var->const_value) {
         std::vector<ir::Type> types;
         component_types(e.type, types);
         Value v{e.type, {}};

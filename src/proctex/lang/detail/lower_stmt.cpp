@@ -101,7 +101,7 @@ void Lowerer::exit_lanes(StmtKind kind, SourceLoc loc) {
 
 void Lowerer::declare(const VarSymbol& symbol, const Expr* init) {
   Value v;
-  if (symbol.const_value) {
+  if (symbol.storage == Storage::Const && symbol.const_value) {
     std::vector<ir::Type> types;
     component_types(symbol.type, types);
     v.type = symbol.type;
@@ -181,7 +181,6 @@ void Lowerer::lower_loop(const Stmt& s) {
   else emit(Op::Const, {loop_mask}, {}, 1, s.loc);
   push_context(Kind::Loop, loop_mask, true);
   emit(Op::Label, {}, {}, top, s.loc);
-  emit(Op::LoopTick, {}, {}, loop, s.loc);
   auto test = [&]() {
     if (s.expr) {
       const Value c = expr(*s.expr);
@@ -190,6 +189,8 @@ void Lowerer::lower_loop(const Stmt& s) {
     emit(Op::BranchNone, {}, {loop_mask}, exit, s.loc);
   };
   if (s.kind != StmtKind::DoWhile) test();
+  // One tick per iteration that runs the body: a loop of exactly the budget's length passes.
+  emit(Op::LoopTick, {}, {}, loop, s.loc);
   const Reg body_mask = op(Op::Mov, ir::Type::Bool, {loop_mask}, s.loc);
   push_context(Kind::LoopBody, body_mask, true);
   statement(*s.body);

@@ -92,7 +92,10 @@ Parser::Qualifiers Parser::qualifiers() {
       case Tok::KwInvariant:
       case Tok::KwFlat:
       case Tok::KwSmooth:
-      case Tok::KwCentroid: break;
+      case Tok::KwCentroid:
+        // Precision and interpolation qualifiers are accepted and ignored.
+        next();
+        continue;
       case Tok::KwLayout: {
         // layout(location = 0) and the like: accepted and ignored.
         next();

@@ -230,6 +230,12 @@ ExprPtr Parser::primary() {
       return e;
     }
     case Tok::Identifier: {
+      if (peek(1).kind == Tok::LBracket && struct_names_.count(t.text)) {
+        // S[2](...) or S[](...): an array constructor of a struct type.
+        std::size_t i = 2;
+        while (peek(i).kind != Tok::RBracket && peek(i).kind != Tok::End && i < 64) ++i;
+        if (peek(i + 1).kind == Tok::LParen) break;
+      }
       next();
       auto e = std::make_unique<Expr>(at(Tok::LParen) ? ExprKind::Call : ExprKind::Ident, t.loc);
       e->name = std::string(t.text);
@@ -244,6 +250,7 @@ ExprPtr Parser::primary() {
     auto spec = std::make_unique<TypeSpec>();
     spec->loc = t.loc;
     spec->keyword = next().kind;
+    if (spec->keyword == Tok::Identifier) spec->name = std::string(t.text);
     parse_array_suffix(spec->is_array, spec->array_size);
     e->ctor_type = std::move(spec);
     e->name = std::string(t.text);

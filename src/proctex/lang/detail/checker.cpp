@@ -473,6 +473,47 @@ void Checker::propagate_effects() {
   }
 }
 
+namespace {
+
+std::size_t count_nodes(const Expr& e) {
+  std::size_t n = 1;
+  for (const auto& a : e.args) n += count_nodes(*a);
+  return n;
+}
+
+std::size_t count_nodes(const Stmt& s) {
+  std::size_t n = 1;
+  if (s.expr) n += count_nodes(*s.expr);
+  if (s.step) n += count_nodes(*s.step);
+  if (s.init) n += count_nodes(*s.init);
+  if (s.body) n += count_nodes(*s.body);
+  if (s.else_body) n += count_nodes(*s.else_body);
+  for (const auto& child : s.stmts) n += count_nodes(*child);
+  if (s.decl)
+    for (const Declarator& d : s.decl->vars)
+      if (d.init) n += count_nodes(*d.init);
+  return n;
+}
+
+}  // namespace
+
+// Functions are inlined at every call, so a program whose call tree multiplies out to far too
+// much code is rejected here, before lowering would spend its time finding out.
+void Checker::check_inlined_size() {
+  constexpr std::size_t kLimit = std::size_t{1} << 20;
+  std::unordered_map<const FunctionInfo*, std::size_t> size;
+  std::function<std::size_t(const FunctionInfo*)> measure = [&](const FunctionInfo* f) {
+    if (auto it = size.find(f); it != size.end()) return it->second;
+    size[f] = kLimit;  // guards against cycles (already reported)
+    std::size_t n = f->definition && f->definition->body ? count_nodes(*f->definition->body) : 1;
+    for (const FunctionInfo* callee : f->calls) n = std::min(kLimit, n + measure(callee));
+    size[f] = n;
+    return n;
+  };
+  if (measure(out_.main) >= kLimit)
+    error(out_.main->loc, "the program is too large after inlining its functions");
+}
+
 void Checker::check_inputs_outputs() {
   VarSymbol* color = nullptr;
   if (out_.frag_color->used || out_.frag_color->written) color = out_.frag_color;
@@ -522,8 +563,10 @@ void Checker::run(TranslationUnit& unit) {
   if (!out_.main) {
     error(SourceLoc{1, 1}, "the program has no 'void main()' function");
   } else {
+    const std::size_t before = diags_.size();
     check_recursion();
     propagate_effects();
+    if (diags_.size() == before) check_inlined_size();
   }
   check_inputs_outputs();
 }

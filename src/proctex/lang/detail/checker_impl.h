@@ -36,6 +36,7 @@ class Checker {
   void finish();
   void check_recursion();
   void propagate_effects();
+  void check_inlined_size();
   void check_inputs_outputs();
 
   // checker_expr.cpp

@@ -13,7 +13,7 @@ namespace proctex::lang::detail {
 namespace {
 
 // More tokens than this after macro expansion is an error (a macro that expands exponentially).
-constexpr std::size_t kMaxTokens = 1u << 20;
+constexpr std::size_t kMaxTokens = 1u << 18;
 constexpr int kMaxMacroDepth = 32;
 
 const std::unordered_map<std::string_view, Tok>& keyword_table() {
@@ -361,7 +361,8 @@ class Lexer {
       return;
     }
     active_.push_back(name);
-    const std::vector<Token> body = macros_.at(name);
+    // No directive runs during an expansion, so the table (and this body) stays put.
+    const std::vector<Token>& body = macros_.at(name);
     for (Token token : body) {
       token.loc = loc;
       if (token.kind == Tok::Identifier &&

@@ -292,7 +292,7 @@ Value Lowerer::builtin(const Expr& e) {
 Value Lowerer::noise(const Expr& e, std::vector<Value>& args) {
   const NoiseForm& form = *e.builtin->noise;
   const SourceLoc loc = e.loc;
-  const int dims = e.builtin_n;
+  const int dims = static_cast<int>(args[0].regs.size());
   std::vector<Reg> coords = args[0].regs;
   std::size_t next = 1;
   std::vector<Reg> periods;

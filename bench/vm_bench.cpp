@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "proctex/ir/program.h"
+#include "proctex/noise/noise_spec.h"
 #include "proctex/vm/vm.h"
 
 namespace {
@@ -101,6 +102,47 @@ void BM_vm_scalar_chain(benchmark::State& state) {
   run_chain<proctex::vm::ScalarExecutor>(state, kLanes);
 }
 BENCHMARK(BM_vm_scalar_chain)->Arg(1024);
+
+// A noise call through the VM (3D gradient noise of P, varying coordinates, uniform config):
+// the executor's overhead around the noise library's batched kernel. Mpoints/s as noise_bench.
+void BM_vm_batch_noise(benchmark::State& state) {
+  proctex::ir::Program p;
+  std::vector<Reg> src;
+  for (int c = 0; c < 3; ++c) {
+    src.push_back(p.add_register(Type::Float));
+    p.inputs.push_back({"P", c, src.back()});
+  }
+  const proctex::noise::NoiseSpec defaults;
+  src.push_back(p.add_register(Type::Int));
+  p.emit(Op::Const, {src.back()}, {}, 0);
+  for (float v : {defaults.fractal.octaves, defaults.fractal.lacunarity, defaults.fractal.gain,
+                  defaults.fractal.offset, defaults.fractal.ridge_gain,
+                  defaults.basis.gradient_weight, defaults.basis.jitter, defaults.warp.amplitude,
+                  defaults.warp.frequency}) {
+    src.push_back(p.add_register(Type::Float));
+    p.emit(Op::Const, {src.back()}, {}, proctex::ir::float_bits(v));
+  }
+  for (std::size_t i = 3; i < src.size(); ++i) p.regs[src[i]].uniform = true;
+  p.noise_sites.push_back({});
+  const Reg value = p.add_register(Type::Float);
+  p.emit(Op::Noise, {value}, src, 0);
+  p.outputs.push_back({"gl_FragColor", proctex::ir::OutputRole::Color, {value, value, value}});
+  const proctex::vm::Executable exe(std::move(p));
+  const proctex::vm::ParameterValues params(exe);
+  proctex::vm::BatchExecutor executor(exe, params);
+  const std::size_t lanes = 1 << 16;
+  Shading shading(lanes);
+  for (auto& plane : shading.planes)
+    for (float& v : plane) v = (v - 1.0f) * 1000.0f;
+  for (auto _ : state) {
+    executor.run(shading.batch, shading.out);
+    benchmark::DoNotOptimize(shading.color[0].data());
+  }
+  state.counters["Mpoints/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(lanes) / 1e6,
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_vm_batch_noise);
 
 }  // namespace
 

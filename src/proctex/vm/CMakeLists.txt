@@ -17,5 +17,6 @@ if(PROCTEX_BUILD_TESTS)
     SOURCES vm_ops_test.cpp
       vm_exec_test.cpp
       vm_noise_test.cpp
+      vm_random_test.cpp
     LIBS proctex::vm)
 endif()

@@ -3,6 +3,8 @@
 // structure-of-arrays form (one array per component, one element per lane).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -51,6 +53,10 @@ struct OutputBatch {
 struct ExecOptions {
   // A loop whose counter passes this many iterations stops the evaluation with a UserError.
   std::uint64_t max_iterations = 1'000'000;
+  // An execution trace, for debugging programs: the ScalarExecutor (only) calls it after every
+  // instruction it executes, with the instruction's pc and the bits its destinations now hold
+  // on the point's (or quad's) first lane (noise: at most 5).
+  std::function<void(std::size_t pc, std::span<const std::uint32_t> dst)> trace;
 };
 
 }  // namespace proctex::vm

@@ -72,6 +72,7 @@ void ScalarExecutor::State::execute() {
   while (pc < code.size()) {
     const DecodedInstruction& in = code[pc];
     const ir::Reg* dst = d->dst(in);
+    std::size_t next = pc + 1;
     switch (in.exec) {
       case Exec::Lane:
         for (std::size_t l = 0; l < lanes; ++l) {
@@ -114,17 +115,14 @@ void ScalarExecutor::State::execute() {
         }
         break;
       case Exec::Jump:
-        pc = in.target;
-        continue;
+        next = in.target;
+        break;
       case Exec::BranchNone:
       case Exec::BranchAny: {
         const ir::Reg m = d->src(in)[0];
         bool any = false;
         for (std::size_t l = 0; l < lanes; ++l) any = any || reg(m, l) != 0;
-        if (any == (in.exec == Exec::BranchAny)) {
-          pc = in.target;
-          continue;
-        }
+        if (any == (in.exec == Exec::BranchAny)) next = in.target;
         break;
       }
       case Exec::LoopBegin:
@@ -136,7 +134,12 @@ void ScalarExecutor::State::execute() {
       case Exec::Label:
         break;
     }
-    ++pc;
+    if (options.trace) {
+      Bits values[5];
+      for (std::size_t k = 0; k < in.dst_count && k < 5; ++k) values[k] = reg(dst[k], 0);
+      options.trace(pc, std::span<const Bits>(values, std::min<std::size_t>(in.dst_count, 5)));
+    }
+    pc = next;
   }
 }
 

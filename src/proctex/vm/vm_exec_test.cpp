@@ -13,6 +13,12 @@
 namespace proctex::vm::test {
 namespace {
 
+ExecOptions budget(std::uint64_t max_iterations) {
+  ExecOptions options;
+  options.max_iterations = max_iterations;
+  return options;
+}
+
 // if (P.x < 0) y = P.x * P.x; else y = P.x + 10;  (y starts at 1)
 ir::Program if_else_program() {
   Builder b;
@@ -134,9 +140,9 @@ TEST(VmExec, RunawayLoopIsAnErrorNamingTheLine) {
   for (int which = 0; which < 2; ++which) {
     try {
       if (which == 0) {
-        run_with<BatchExecutor>(exe, params, in, 8, false, {}, 1, ExecOptions{1000});
+        run_with<BatchExecutor>(exe, params, in, 8, false, {}, 1, budget(1000));
       } else {
-        run_with<ScalarExecutor>(exe, params, in, 8, false, {}, 1, ExecOptions{1000});
+        run_with<ScalarExecutor>(exe, params, in, 8, false, {}, 1, budget(1000));
       }
       ADD_FAILURE() << "no error";
     } catch (const UserError& e) {
@@ -151,9 +157,32 @@ TEST(VmExec, LoopJustUnderTheBudgetRuns) {
   const ParameterValues params(exe);
   Inputs in(200, 1, 3.6f, 3.9f);  // int(|x| * 3) = 10 or 11
   for (float& y : in.P[1]) y = -y;  // acc stays negative: no lane breaks out early
-  EXPECT_NO_THROW((run_with<BatchExecutor>(exe, params, in, 200, false, {}, 1, ExecOptions{12})));
-  EXPECT_THROW((run_with<BatchExecutor>(exe, params, in, 200, false, {}, 1, ExecOptions{9})),
+  EXPECT_NO_THROW((run_with<BatchExecutor>(exe, params, in, 200, false, {}, 1, budget(12))));
+  EXPECT_THROW((run_with<BatchExecutor>(exe, params, in, 200, false, {}, 1, budget(9))),
                UserError);
+}
+
+TEST(VmExec, ScalarExecutorTracesEveryInstruction) {
+  const Executable exe(if_else_program());
+  const ParameterValues params(exe);
+  Inputs in(1);
+  in.P[0][0] = -3.0f;
+  std::vector<std::size_t> pcs;
+  std::vector<std::uint32_t> first_values;
+  ExecOptions options;
+  options.trace = [&](std::size_t pc, std::span<const std::uint32_t> dst) {
+    pcs.push_back(pc);
+    if (!dst.empty()) first_values.push_back(dst[0]);
+  };
+  run_with<ScalarExecutor>(exe, params, in, 1, false, {}, 1, options);
+  // x < 0: the then-block runs, the else-block is skipped from its br_none to its label.
+  const auto& code = exe.program().code;
+  ASSERT_FALSE(pcs.empty());
+  EXPECT_EQ(pcs.front(), 0u);
+  EXPECT_EQ(pcs.back(), code.size() - 1);
+  EXPECT_LT(pcs.size(), code.size());
+  EXPECT_EQ(first_values[0], bits(0.0f));  // const 0
+  EXPECT_EQ(first_values[1], 1u);          // P.x < 0
 }
 
 TEST(VmExec, DiscardClearsColourAndOpacity) {

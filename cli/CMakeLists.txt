@@ -1,8 +1,14 @@
 add_executable(proctex
   main.cpp
+  bake_command.cpp
+  check_command.cpp
+  info_command.cpp
+  ir_command.cpp
   noise_command.cpp
   noise_options.cpp
-  spectrum_command.cpp)
-target_link_libraries(proctex PRIVATE proctex::noise proctex::image proctex::base
+  point_file.cpp
+  spectrum_command.cpp
+  texture_loading.cpp)
+target_link_libraries(proctex PRIVATE proctex::texture proctex::noise proctex::image proctex::base
   CLI11::CLI11 nlohmann_json::nlohmann_json proctex_options)
 target_include_directories(proctex PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,5 +8,10 @@ namespace proctex::cli {
 
 void add_noise_command(CLI::App& app);
 void add_spectrum_command(CLI::App& app);
+void add_bake_command(CLI::App& app);
+void add_run_ir_command(CLI::App& app);
+void add_check_command(CLI::App& app);
+void add_info_command(CLI::App& app);
+void add_ir_command(CLI::App& app);
 
 }  // namespace proctex::cli

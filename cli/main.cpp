@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/texture_loading.h"
 #include "proctex/base/error.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "proctex 0.1.0");
   proctex::cli::add_noise_command(app);
   proctex::cli::add_spectrum_command(app);
+  proctex::cli::add_bake_command(app);
+  proctex::cli::add_run_ir_command(app);
+  proctex::cli::add_check_command(app);
+  proctex::cli::add_info_command(app);
+  proctex::cli::add_ir_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +33,10 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "proctex: error: %s\n", message.c_str());
     return 2;
+  } catch (const proctex::cli::DiagnosticsError& e) {
+    // Compiler messages: already one "file:line:col: error: ..." block per problem.
+    std::fputs(e.what(), stderr);
+    return 1;
   } catch (const proctex::UserError& e) {
     std::fprintf(stderr, "proctex: error: %s\n", e.what());
     return 2;

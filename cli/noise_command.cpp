@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/noise_options.h"
+#include "cli/point_file.h"
 #include "proctex/base/error.h"
 #include "proctex/image/image_io.h"
 #include "proctex/image/plot.h"
@@ -100,36 +101,13 @@ noise::NoiseSpec build_spec(const NoiseArgs& a, int dims, const Size& size) {
 void print_point_values(const noise::Noise& n, std::istream& in, const std::string& name,
                         bool gradient) {
   const int dims = n.dims();
-  std::string line;
-  int line_number = 0;
+  const std::vector<float> points = read_points(in, name, dims, " (--dims)");
   std::ostringstream out;
   char buffer[64];
-  while (std::getline(in, line)) {
-    ++line_number;
-    for (char& c : line) {
-      if (c == ',' || c == '\t' || c == '\r') c = ' ';
-    }
-    std::istringstream fields(line);
-    std::vector<float> p;
-    std::string field;
-    while (fields >> field) {
-      if (field[0] == '#') break;
-      char* end = nullptr;
-      const float v = std::strtof(field.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(v)) {
-        throw UserError(name + ":" + std::to_string(line_number) + ": '" + field +
-                        "' is not a finite number");
-      }
-      p.push_back(v);
-    }
-    if (p.empty()) continue;
-    if (static_cast<int>(p.size()) != dims) {
-      throw UserError(name + ":" + std::to_string(line_number) + ": expected " +
-                      std::to_string(dims) + " coordinates (--dims), got " +
-                      std::to_string(p.size()));
-    }
+  for (std::size_t i = 0; i < points.size(); i += static_cast<std::size_t>(dims)) {
+    const float* p = &points[i];
     float g[4];
-    const float v = n.evaluate(p.data(), gradient ? g : nullptr);
+    const float v = n.evaluate(p, gradient ? g : nullptr);
     std::snprintf(buffer, sizeof buffer, "%.9g", static_cast<double>(v));
     out << buffer;
     for (int a = 0; gradient && a < dims; ++a) {

@@ -28,6 +28,9 @@ struct ShadingBatch {
   const float* Pref[3] = {};
   const float* I[3] = {};
   float time = 0.0f;  // the uniform input `time`
+  // The uniform input `tile`: the P-space size of one period for tileable bakes; 0 when the
+  // output need not tile.
+  float tile[2] = {0.0f, 0.0f};
 };
 
 // An output other than colour, normal and opacity, asked for by name. planes[c] receives

@@ -108,8 +108,9 @@ void BatchExecutor::State::load(const ShadingBatch& batch, std::size_t offset) {
   }
   for (const detail::InputSlot& input : d->inputs) {
     const float* array = detail::input_array(batch, input.source, input.component);
-    if (uniform(input.reg)) {  // time: the only uniform input
-      set_uniform(input.reg, std::bit_cast<Bits>(detail::input_default(batch, input.source, 0)));
+    if (uniform(input.reg)) {  // time and tile: the uniform inputs
+      set_uniform(input.reg, std::bit_cast<Bits>(
+                                 detail::input_default(batch, input.source, input.component)));
     } else if (array) {
       std::memcpy(plane(input.reg), array + offset, n * sizeof(float));
     } else {

@@ -130,6 +130,7 @@ detail::InputSource input_source(std::string_view name) {
   if (name == "uv") return detail::InputSource::Uv;
   if (name == "Pref") return detail::InputSource::Pref;
   if (name == "I") return detail::InputSource::I;
+  if (name == "tile") return detail::InputSource::Tile;
   return detail::InputSource::Time;
 }
 

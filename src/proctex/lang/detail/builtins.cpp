@@ -60,6 +60,20 @@ const std::vector<BuiltinRow>& rows() {
       form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Fbm, true);
   static const NoiseForm dturbulence =
       form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Turbulence, true);
+  // Periodic fractals: the period (in first-octave cells) comes right after the point; every
+  // octave's lattice repeats over it, which needs a whole-number lacunarity (2 by default).
+  static const NoiseForm pfbm = [] {
+    NoiseForm f = form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Fbm);
+    f.periodic = true;
+    f.default_lacunarity = 2.0f;
+    return f;
+  }();
+  static const NoiseForm pturbulence = [] {
+    NoiseForm f = form(NoiseBasis::Gradient, fractal_configs, NoiseFractal::Turbulence);
+    f.periodic = true;
+    f.default_lacunarity = 2.0f;
+    return f;
+  }();
   static const NoiseForm warp = form(
       NoiseBasis::Gradient, {NoiseConfig::WarpAmplitude, NoiseConfig::WarpFrequency, kSeed});
   static const NoiseForm vecnoise =
@@ -161,6 +175,11 @@ const std::vector<BuiltinRow>& rows() {
       noise("dfbm", "TT", dfbm), noise("dfbm", "TTf", dfbm), noise("dfbm", "TTfff", dfbm),
       noise("dturbulence", "TT", dturbulence), noise("dturbulence", "TTf", dturbulence),
       noise("dturbulence", "TTfff", dturbulence),
+      noise("pfbm", "fTT", pfbm), noise("pfbm", "fTI", pfbm), noise("pfbm", "fTTf", pfbm),
+      noise("pfbm", "fTIf", pfbm), noise("pfbm", "fTTfff", pfbm), noise("pfbm", "fTIfff", pfbm),
+      noise("pturbulence", "fTT", pturbulence), noise("pturbulence", "fTI", pturbulence),
+      noise("pturbulence", "fTTf", pturbulence), noise("pturbulence", "fTIf", pturbulence),
+      noise("pturbulence", "fTTfff", pturbulence), noise("pturbulence", "fTIfff", pturbulence),
       noise("warp", "fTff", warp), noise("warp", "fTffi", warp),
       noise("vecnoise", "33", vecnoise),
   };

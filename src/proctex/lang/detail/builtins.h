@@ -41,6 +41,7 @@ struct NoiseForm {
   std::array<ir::NoiseConfig, 4> configs{};
   int config_count = 0;
   Post post = Post::None;
+  float default_lacunarity = 1.92f;  // when the call does not give one
 };
 
 struct BuiltinRow {

@@ -306,6 +306,7 @@ Value Lowerer::noise(const Expr& e, std::vector<Value>& args) {
   config[0] = int_constant(0);
   for (int i = 1; i < ir::kNoiseConfigCount; ++i)
     config[static_cast<std::size_t>(i)] = float_constant(defaults[i]);
+  config[static_cast<std::size_t>(ir::NoiseConfig::Lacunarity)] = float_constant(form.default_lacunarity);
   for (int k = 0; k < form.config_count && next < args.size(); ++k, ++next)
     config[static_cast<std::size_t>(form.configs[static_cast<std::size_t>(k)])] = args[next].regs[0];
 

@@ -23,6 +23,7 @@ inline const float* input_array(const ShadingBatch& batch, InputSource source, i
     case InputSource::Pref: return batch.Pref[c] ? batch.Pref[c] : batch.P[c];
     case InputSource::I: return batch.I[c];
     case InputSource::Time: return nullptr;
+    case InputSource::Tile: return nullptr;
   }
   return nullptr;
 }
@@ -32,6 +33,7 @@ inline float input_default(const ShadingBatch& batch, InputSource source, int c)
     case InputSource::N: return c == 2 ? 1.0f : 0.0f;
     case InputSource::I: return c == 2 ? -1.0f : 0.0f;
     case InputSource::Time: return batch.time;
+    case InputSource::Tile: return batch.tile[c & 1];
     default: return 0.0f;
   }
 }

@@ -1,0 +1,139 @@
+// proctex bake TEX.ptl -o OUT --size WxH [--region x0,y0,x1,y1] [--set NAME=VALUE]... [--spp N]
+//   [--tileable] [--threads N]; or --points FILE|- to print r g b a per point.
+// proctex run-ir FILE.ir takes the same options and runs IR text without the PTL front end.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/noise_options.h"
+#include "cli/point_file.h"
+#include "cli/texture_loading.h"
+#include "proctex/base/error.h"
+#include "proctex/image/image_io.h"
+#include "proctex/texture/bake.h"
+#include "proctex/texture/parameters.h"
+#include "proctex/texture/points.h"
+
+namespace proctex::cli {
+
+namespace {
+
+struct BakeArgs {
+  std::string path, output, points;
+  std::string size = "512x512";
+  std::string region = "0,0,1,1";
+  std::vector<std::string> settings;
+  int spp = 1;
+  bool tileable = false;
+  bool reference = false;
+  int threads = 0;
+  float time = 0.0f;
+  std::uint64_t max_iterations = 1'000'000;
+};
+
+void print_points(const texture::Texture& texture, const vm::ParameterValues& parameters,
+                  const BakeArgs& a) {
+  std::vector<float> flat;
+  if (a.points == "-") {
+    flat = read_points(std::cin, "<stdin>", 3, " (x y z)");
+  } else {
+    std::ifstream file(a.points);
+    if (!file) throw UserError(a.points + ": cannot open points file");
+    flat = read_points(file, a.points, 3, " (x y z)");
+  }
+  std::vector<std::array<float, 3>> points(flat.size() / 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    points[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
+  texture::PointOptions options;
+  options.threads = a.threads;
+  options.time = a.time;
+  options.max_iterations = a.max_iterations;
+  options.reference = a.reference;
+  const auto colors = texture::evaluate_points(texture, parameters, points, options);
+  std::ostringstream out;
+  char line[128];
+  for (const auto& c : colors) {
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g\n", static_cast<double>(c[0]),
+                  static_cast<double>(c[1]), static_cast<double>(c[2]), static_cast<double>(c[3]));
+    out << line;
+  }
+  std::cout << out.str();
+}
+
+void run_bake(const BakeArgs& a) {
+  if (a.points.empty() && a.output.empty()) throw UserError("give -o OUTPUT or --points FILE");
+  if (!a.points.empty() && !a.output.empty())
+    throw UserError("--points prints values; it cannot be combined with -o");
+  const auto texture = load_texture(a.path);
+  vm::ParameterValues parameters(texture->executable());
+  texture::apply_settings(parameters, a.settings);
+  if (!a.points.empty()) return print_points(*texture, parameters, a);
+
+  const Size size = parse_size("--size", a.size);
+  const std::vector<float> region = parse_floats("--region", a.region, 4, 4);
+  texture::BakeOptions options;
+  options.width = size.width;
+  options.height = size.height;
+  options.region = {region[0], region[1], region[2], region[3]};
+  options.spp = a.spp;
+  options.tileable = a.tileable;
+  options.threads = a.threads;
+  options.time = a.time;
+  options.max_iterations = a.max_iterations;
+  options.reference = a.reference;
+  const auto start = std::chrono::steady_clock::now();
+  const image::Image image = texture::bake(*texture, parameters, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  image::write_image(image, a.output);
+  std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.1f Msamples/s\n", a.output.c_str(),
+               size.width, size.height, a.spp * a.spp, seconds,
+               static_cast<double>(size.width) * size.height * a.spp * a.spp / seconds * 1e-6);
+}
+
+void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
+  cmd->add_option("TEXTURE", a.path, what)->required();
+  CLI::Option* output = cmd->add_option("-o,--output", a.output, "image to write (.png, .exr, .npy)");
+  cmd->add_option("--size", a.size, "image size WxH")->capture_default_str();
+  cmd->add_option("--region", a.region, "x0,y0,x1,y1: the part of the plane z = 0 to bake")
+      ->capture_default_str();
+  cmd->add_option("--set", a.settings, "NAME=VALUE: set a uniform (VALUE like 0.3 or 1,0.3,0.2)");
+  cmd->add_option("--spp", a.spp, "N: N x N stratified samples per pixel, box-filtered")
+      ->capture_default_str();
+  cmd->add_flag("--tileable", a.tileable, "set the input `tile` to the region's size");
+  cmd->add_option("--threads", a.threads, "threads (0: all)")->capture_default_str();
+  cmd->add_option("--time", a.time, "the input `time`")->capture_default_str();
+  cmd->add_option("--max-iterations", a.max_iterations,
+                  "a loop running more iterations than this is an error")
+      ->capture_default_str();
+  cmd->add_option("--points", a.points, "evaluate at points x y z (a file, or - for stdin)")
+      ->excludes(output);
+  cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
+}
+
+}  // namespace
+
+void add_bake_command(CLI::App& app) {
+  auto args = std::make_shared<BakeArgs>();
+  CLI::App* cmd = app.add_subcommand("bake", "evaluate a texture over an image or at points");
+  add_bake_options(cmd, *args, "PTL program (.ptl)");
+  cmd->callback([args] { run_bake(*args); });
+}
+
+void add_run_ir_command(CLI::App& app) {
+  auto args = std::make_shared<BakeArgs>();
+  CLI::App* cmd = app.add_subcommand("run-ir", "run IR text (as `proctex ir` prints it) like bake");
+  add_bake_options(cmd, *args, "IR file (.ir)");
+  cmd->callback([args] {
+    if (!args->path.ends_with(".ir"))
+      throw UserError(args->path + ": run-ir reads IR text; its name must end in .ir");
+    run_bake(*args);
+  });
+}
+
+}  // namespace proctex::cli

@@ -1,0 +1,83 @@
+// proctex info TEX.ptl [--json]: what a texture reads (inputs), writes (outputs) and takes
+// (uniforms, with types and defaults).
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/texture_loading.h"
+#include "proctex/ir/printer.h"
+#include "proctex/texture/parameters.h"
+
+namespace proctex::cli {
+
+namespace {
+
+struct InfoArgs {
+  std::string path;
+  bool json = false;
+};
+
+std::vector<std::string> input_names(const ir::Program& program) {
+  std::vector<std::string> names;
+  for (const ir::InputInfo& known : ir::known_inputs())
+    for (const ir::InputBinding& input : program.inputs)
+      if (input.name == known.name) {
+        names.emplace_back(known.name);
+        break;
+      }
+  return names;
+}
+
+void print_info(const InfoArgs& a) {
+  const auto texture = load_texture(a.path);
+  const ir::Program& program = texture->program();
+  if (a.json) {
+    nlohmann::json info;
+    info["file"] = a.path;
+    info["inputs"] = input_names(program);
+    info["outputs"] = nlohmann::json::array();
+    for (const ir::Output& output : program.outputs)
+      info["outputs"].push_back({{"name", output.name},
+                                 {"role", ir::output_role_name(output.role)},
+                                 {"components", output.regs.size()}});
+    info["uniforms"] = nlohmann::json::array();
+    for (const ir::Parameter& parameter : program.params) {
+      nlohmann::json defaults = nlohmann::json::array();
+      for (std::size_t i = 0; i < parameter.defaults.size(); ++i) {
+        const ir::Type type = program.regs[parameter.regs[i]].type;
+        const std::uint32_t bits = parameter.defaults[i];
+        if (type == ir::Type::Float) defaults.push_back(ir::bits_float(bits));
+        else if (type == ir::Type::Int) defaults.push_back(static_cast<std::int32_t>(bits));
+        else defaults.push_back(bits != 0);
+      }
+      info["uniforms"].push_back(
+          {{"name", parameter.name}, {"type", parameter.type}, {"default", defaults}});
+    }
+    std::printf("%s\n", info.dump(2).c_str());
+    return;
+  }
+  std::printf("%s\n", a.path.c_str());
+  std::string inputs;
+  for (const std::string& name : input_names(program)) inputs += (inputs.empty() ? "" : ", ") + name;
+  std::printf("  inputs:   %s\n", inputs.empty() ? "none" : inputs.c_str());
+  for (const ir::Output& output : program.outputs)
+    std::printf("  output:   %s (%s, %zu components)\n", output.name.c_str(),
+                std::string(ir::output_role_name(output.role)).c_str(), output.regs.size());
+  for (const ir::Parameter& parameter : program.params)
+    std::printf("  uniform:  %s %s = %s\n", parameter.type.c_str(), parameter.name.c_str(),
+                texture::default_text(program, parameter).c_str());
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* cmd = app.add_subcommand("info", "list a texture's inputs, outputs and uniforms");
+  cmd->add_option("TEXTURE", args->path, "PTL program (.ptl) or IR (.ir)")->required();
+  cmd->add_flag("--json", args->json, "print JSON");
+  cmd->callback([args] { print_info(*args); });
+}
+
+}  // namespace proctex::cli

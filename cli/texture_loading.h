@@ -1,0 +1,21 @@
+#pragma once
+// Loading a texture for a subcommand: compile (or assemble .ir), print warnings to stderr, and
+// turn errors into a DiagnosticsError, which main() prints as it is and exits with status 1.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "proctex/texture/texture.h"
+
+namespace proctex::cli {
+
+// Compiler diagnostics, already formatted ("file:line:col: error: ..." with source and caret).
+class DiagnosticsError : public std::runtime_error {
+ public:
+  explicit DiagnosticsError(const std::string& text) : std::runtime_error(text) {}
+};
+
+std::shared_ptr<const texture::Texture> load_texture(const std::string& path,
+                                                     const texture::CompileOptions& options = {});
+
+}  // namespace proctex::cli

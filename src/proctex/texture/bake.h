@@ -1,0 +1,37 @@
+#pragma once
+// Baking a texture into an image: the program evaluated over a pixel grid of the plane z = 0.
+//
+// Pixel (i, j), j = 0 the top row, is shaded at u = (i + 0.5) / W, v = 1 - (j + 0.5) / H with
+// uv = (u, v), P = (x0 + u (x1 - x0), y0 + v (y1 - y0), 0) for the region (x0, y0, x1, y1),
+// N = (0, 0, 1). With spp = n, each pixel is the box-filtered mean of n x n stratified samples
+// (sub-pixel centres). Samples are shaded in 2x2 quads (window y up), so dFdx, dFdy and fwidth
+// are the change to the next sample across and up, as on a GPU.
+#include <array>
+#include <cstdint>
+
+#include "proctex/image/image.h"
+#include "proctex/texture/texture.h"
+#include "proctex/vm/parameter_values.h"
+
+namespace proctex::texture {
+
+struct BakeOptions {
+  int width = 512;
+  int height = 512;
+  std::array<float, 4> region{0.0f, 0.0f, 1.0f, 1.0f};  // x0, y0, x1, y1
+  int spp = 1;                                          // n: n x n samples per pixel
+  // Sets the uniform input `tile` to the region's size, so that textures whose periodic noises
+  // take their period from it (pnoise(p, tile * f), ...) repeat exactly once over the region.
+  bool tileable = false;
+  int threads = 0;  // 0: all hardware threads
+  float time = 0.0f;
+  std::uint64_t max_iterations = 1'000'000;
+  bool reference = false;  // use the scalar reference executor (tests)
+};
+
+// RGBA: the program's colour, alpha times its opacity. Throws UserError for bad options and for
+// run-time errors of the program (a loop over its budget).
+image::Image bake(const Texture& texture, const vm::ParameterValues& parameters,
+                  const BakeOptions& options);
+
+}  // namespace proctex::texture

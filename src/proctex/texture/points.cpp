@@ -1,0 +1,49 @@
+#include "proctex/texture/points.h"
+
+#include "proctex/base/parallel.h"
+#include "proctex/texture/evaluator.h"
+
+namespace proctex::texture {
+
+std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
+                                                  const vm::ParameterValues& parameters,
+                                                  const std::vector<std::array<float, 3>>& points,
+                                                  const PointOptions& options) {
+  std::vector<std::array<float, 4>> colors(points.size());
+  EvaluatorOptions evaluator_options;
+  evaluator_options.max_iterations = options.max_iterations;
+  evaluator_options.reference = options.reference;
+  evaluator_options.time = options.time;
+  constexpr std::size_t kChunk = 4096;
+  parallel_for_chunks(points.size(), kChunk, options.threads, [&](std::size_t begin, std::size_t end) {
+    Evaluator evaluator(texture, parameters, evaluator_options);
+    const std::size_t count = end - begin;
+    std::vector<float> planes(count * 8);
+    float* x = planes.data();
+    float* y = x + count;
+    float* z = y + count;
+    float* rgba[4] = {z + count, z + 2 * count, z + 3 * count, z + 4 * count};
+    float* opacity = z + 5 * count;
+    for (std::size_t i = 0; i < count; ++i) {
+      x[i] = points[begin + i][0];
+      y[i] = points[begin + i][1];
+      z[i] = points[begin + i][2];
+    }
+    vm::ShadingBatch batch;
+    batch.count = count;
+    batch.P[0] = x;
+    batch.P[1] = y;
+    batch.P[2] = z;
+    batch.uv[0] = x;
+    batch.uv[1] = y;
+    vm::OutputBatch out;
+    for (int c = 0; c < 4; ++c) out.color[c] = rgba[c];
+    out.opacity = opacity;
+    evaluator.run(batch, out);
+    for (std::size_t i = 0; i < count; ++i)
+      colors[begin + i] = {rgba[0][i], rgba[1][i], rgba[2][i], rgba[3][i] * opacity[i]};
+  });
+  return colors;
+}
+
+}  // namespace proctex::texture

@@ -1,0 +1,26 @@
+#pragma once
+// Evaluating a texture at a list of points (`proctex bake --points`): P = the point, Pref = P,
+// uv = (x, y), N = (0, 0, 1). There are no pixel quads, so derivatives are 0.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "proctex/texture/texture.h"
+#include "proctex/vm/parameter_values.h"
+
+namespace proctex::texture {
+
+struct PointOptions {
+  int threads = 0;
+  float time = 0.0f;
+  std::uint64_t max_iterations = 1'000'000;
+  bool reference = false;
+};
+
+// RGBA per point (alpha times opacity, as bake()).
+std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
+                                                  const vm::ParameterValues& parameters,
+                                                  const std::vector<std::array<float, 3>>& points,
+                                                  const PointOptions& options = {});
+
+}  // namespace proctex::texture

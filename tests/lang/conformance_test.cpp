@@ -533,11 +533,16 @@ void check_bake(const std::string& where, const texture::Texture& tex, const Spe
   }
   ASSERT_EQ(reference.channels, 4);
   IsaGuard guard;
-  for (Isa isa : isas()) {
+  const std::vector<Isa> list = isas();
+  // Every instruction set on one thread, then the best one split over three threads.
+  for (std::size_t run = 0; run <= list.size(); ++run) {
+    const Isa isa = run < list.size() ? list[run] : list.back();
     set_active_isa(isa);
+    texture::BakeOptions options = bake_options(spec, false);
+    if (run == list.size()) options.threads = 3;
     image::Image batched;
     try {
-      batched = texture::bake(tex, values, bake_options(spec, false));
+      batched = texture::bake(tex, values, options);
     } catch (const UserError& e) {
       ADD_FAILURE() << where << ": baking on the batched executor threw: " << e.what();
       continue;
@@ -551,7 +556,8 @@ void check_bake(const std::string& where, const texture::Texture& tex, const Spe
     }
     if (differing > 0) {
       const std::size_t pixel = first / 4;
-      ADD_FAILURE() << where << ": the batched (" << isa_name(isa) << ") bake differs from the reference in "
+      ADD_FAILURE() << where << ": the batched (" << isa_name(isa) << ", " << options.threads
+                    << " threads) bake differs from the reference in "
                     << differing << " channel values; the first at pixel "
                     << pixel % static_cast<std::size_t>(reference.width) << ' '
                     << pixel / static_cast<std::size_t>(reference.width) << " channel " << first % 4

@@ -12,3 +12,8 @@ target_link_libraries(noise_bench PRIVATE proctex::noise benchmark::benchmark ${
 # The PTL VM's cost per lane-instruction (no baseline).
 add_executable(vm_bench vm_bench.cpp)
 target_link_libraries(vm_bench PRIVATE proctex::vm benchmark::benchmark proctex_options)
+
+# PTL textures through the VM against the same textures written by hand on the noise library.
+add_executable(ptl_bench ptl_bench.cpp)
+target_link_libraries(ptl_bench PRIVATE proctex::texture benchmark::benchmark proctex_options)
+target_compile_definitions(ptl_bench PRIVATE PROCTEX_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/textures")

@@ -10,3 +10,6 @@ set_tests_properties(architecture.includes PROPERTIES LABELS quick)
 add_test(NAME architecture.kernel_symbols
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-kernel-symbols $<TARGET_OBJECTS:proctex_noise>)
 set_tests_properties(architecture.kernel_symbols PROPERTIES LABELS quick)
+add_test(NAME cli.ptl
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ptl_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples/textures)
+set_tests_properties(cli.ptl PROPERTIES LABELS quick)

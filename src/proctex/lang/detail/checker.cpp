@@ -533,7 +533,8 @@ void Checker::check_inputs_outputs() {
     }
   }
   if (color) color->role = ir::OutputRole::Color;
-  if (!color || !color->written) {
+  // After other errors the write may be in a statement that did not parse: say nothing then.
+  if ((!color || !color->written) && !has_errors(diags_)) {
     const SourceLoc loc = out_.main ? out_.main->loc : SourceLoc{1, 1};
     error(loc, "the program writes no colour output (gl_FragColor or an 'out vec3'/'out vec4')");
   }

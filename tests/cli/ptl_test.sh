@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# proctex bake, run-ir, check, info and ir from the outside: outputs, point values, IR round
+# trips, and bad input (a message with the position, a non-zero exit, no output file).
+set -u
+proctex=$1
+examples=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_error STATUS PATTERN ARGS...: the command exits STATUS, stderr matches PATTERN, and
+# nothing is left in $dir/out.
+expect_error() {
+  local want=$1 pattern=$2
+  shift 2
+  rm -rf "$dir/out"; mkdir -p "$dir/out"
+  "$proctex" "$@" >"$dir/stdout" 2>"$dir/stderr" </dev/null
+  local status=$?
+  [ "$status" -eq "$want" ] || fail "$*: exit $status, want $want ($(cat "$dir/stderr"))"
+  grep -q -- "$pattern" "$dir/stderr" || fail "$*: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
+  [ -z "$(ls -A "$dir/out")" ] || fail "$*: left files behind: $(ls -A "$dir/out")"
+}
+
+brick_sets=(--set BrickColor=1,0.3,0.2 --set MortarColor=0.8,0.8,0.8 --set BrickSize=0.3,0.15 --set BrickPct=0.9,0.85)
+
+# Each output format.
+"$proctex" bake "$examples/brick.ptl" "${brick_sets[@]}" --size 64x32 -o "$dir/b.png" 2>/dev/null || fail "png"
+head -c 8 "$dir/b.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "not a PNG"
+"$proctex" bake "$examples/marble.ptl" --size 16x8 -o "$dir/m.npy" 2>/dev/null || fail "npy"
+head -c 6 "$dir/m.npy" | grep -q NUMPY || fail "not .npy"
+"$proctex" bake "$examples/cells.ptl" --size 16x16 --spp 3 -o "$dir/c.exr" 2>/dev/null || fail "exr"
+
+# Points: the brick's colours, 9 significant digits. (0.1, 0.05) is brick, (0.28, 0.05) mortar.
+out=$(printf '0.1 0.05 0\n0.28 0.05 0\n' | "$proctex" bake "$examples/brick.ptl" "${brick_sets[@]}" --points -)
+[ "$out" = "$(printf '1 0.300000012 0.200000003 1\n0.800000012 0.800000012 0.800000012 1')" ] ||
+  fail "brick points printed '$out'"
+# Perlin's reference through the language.
+cat >"$dir/n.ptl" <<'PTL'
+varying vec3 P;
+void main() { gl_FragColor = vec4(noise(P), 0.0, 0.0, 1.0); }
+PTL
+[ "$(echo '3.14 42 7' | "$proctex" bake "$dir/n.ptl" --points -)" = "0.13692005 0 0 1" ] ||
+  fail "noise(3.14, 42, 7) through PTL"
+
+# The IR: printed, then run without the front end, gives the same image bits.
+"$proctex" ir "$examples/marble.ptl" >"$dir/marble.ir" || fail "ir"
+grep -q '^param float Frequency' "$dir/marble.ir" || fail "ir lacks the Frequency parameter"
+"$proctex" bake "$examples/marble.ptl" --size 32x32 -o "$dir/a.npy" 2>/dev/null || fail "bake for ir"
+"$proctex" run-ir "$dir/marble.ir" --size 32x32 -o "$dir/b.npy" 2>/dev/null || fail "run-ir"
+cmp -s "$dir/a.npy" "$dir/b.npy" || fail "run-ir gives other bits than bake"
+"$proctex" ir --passes "$examples/brick.ptl" | grep -q '^; ---- after mark_uniform' || fail "ir --passes"
+
+# check and info.
+"$proctex" check "$examples/stars.ptl" >/dev/null || fail "check on a good texture"
+"$proctex" info "$examples/brick2.ptl" | grep -q 'uniform:  vec2 BrickSize = 0.25,0.100000001' ||
+  fail "info: $("$proctex" info "$examples/brick2.ptl")"
+"$proctex" info --json "$examples/brick.ptl" | grep -q '"MCposition"\|"P"' || fail "info --json inputs"
+"$proctex" info --json "$examples/water.ptl" | grep -q '"role": "normal"' || fail "info --json outputs"
+
+# Bad programs: every error, with file:line:col, the source line and a caret; exit 1.
+cat >"$dir/bad.ptl" <<'PTL'
+varying vec3 P;
+void main() {
+    float a = posiiton.x;
+    vec3 c = mix(vec3(1.0), 2);
+    gl_FragColor = vec4(c, a)
+}
+PTL
+expect_error 1 "bad.ptl:3:15: error: 'posiiton' was not declared" check "$dir/bad.ptl"
+grep -q "bad.ptl:4:" "$dir/stderr" || fail "second error not reported: $(cat "$dir/stderr")"
+grep -q "bad.ptl:6:" "$dir/stderr" || fail "missing ';' not reported: $(cat "$dir/stderr")"
+grep -q '^ *\^$' "$dir/stderr" || fail "no caret line"
+expect_error 1 "bad.ptl:3:15" bake "$dir/bad.ptl" --size 8x8 -o "$dir/out/x.png"
+printf 'varying vec3 Q;\nvoid main() { gl_FragColor = vec4(Q, 1.0); }\n' >"$dir/q.ptl"
+expect_error 1 "unknown input 'Q'" check "$dir/q.ptl"
+expect_error 1 "cannot open" check "$dir/missing.ptl"
+
+# An endless loop is a run-time error naming the line; no image is written.
+cat >"$dir/loop.ptl" <<'PTL'
+varying vec3 P;
+void main() {
+    float x = 0.0;
+    while (x < 1.0) { x *= 2.0; }
+    gl_FragColor = vec4(x);
+}
+PTL
+expect_error 2 "loop.ptl:4: error: loop ran more than 1000 iterations" \
+  bake "$dir/loop.ptl" --size 8x8 --max-iterations 1000 -o "$dir/out/loop.png"
+
+# Bad options.
+expect_error 2 "no uniform 'BrickColour'.*BrickColor (vec3" bake "$examples/brick.ptl" --set BrickColour=1,0,0 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "'BrickSize' is a vec2 with 2 component(s), got 3" bake "$examples/brick.ptl" --set BrickSize=1,2,3 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "'abc' is not a number" bake "$examples/brick.ptl" --set BrickSize=abc --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "expected NAME=VALUE" bake "$examples/brick.ptl" --set BrickSize --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--spp 0" bake "$examples/marble.ptl" --spp 0 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--size" bake "$examples/marble.ptl" --size 8by8 -o "$dir/out/x.png"
+expect_error 2 "--region" bake "$examples/marble.ptl" --region 0,0,1 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "give -o OUTPUT or --points" bake "$examples/marble.ptl" --size 8x8
+expect_error 2 "unknown extension\|extension" bake "$examples/marble.ptl" --size 8x8 -o "$dir/out/x.bmpx"
+expect_error 2 "must end in .ir" run-ir "$examples/marble.ptl" --size 8x8 -o "$dir/out/x.png"
+printf '%%0:f = fsqrt %%1\n' >"$dir/bad.ir"
+expect_error 1 "bad.ir:1:8: error: unknown op 'fsqrt'" run-ir "$dir/bad.ir" --size 8x8 -o "$dir/out/x.png"
+printf '1 2\n' >"$dir/p.txt"
+expect_error 2 "p.txt:1: expected 3 coordinates" bake "$examples/marble.ptl" --points "$dir/p.txt"
+
+[ "$failures" -eq 0 ] && echo "ptl cli: all passed"
+exit $((failures > 0))

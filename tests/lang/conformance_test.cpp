@@ -70,6 +70,8 @@ struct Spec {
   std::vector<std::string> settings;
   std::optional<std::array<int, 2>> bake;  // width, height
   std::vector<ExpectedPixel> pixels;
+  std::optional<Expected> every_pixel;  // `expect every pixel`: the colour of all pixels
+  int every_pixel_line = 0;
   std::vector<ExpectedDiagnostic> diagnostics;
   std::optional<std::string> runtime_error;
   int runtime_error_line = 0;
@@ -146,7 +148,8 @@ std::optional<ExpectedDiagnostic> parse_diagnostic(std::string_view text, Severi
 
 // The keywords, longest first so that "expect pixel" is not read as "expect".
 constexpr std::string_view kKeywords[] = {
-    "expect runtime error", "expect warning", "expect error", "expect pixel", "expect",
+    "expect runtime error", "expect every pixel", "expect warning", "expect error",
+    "expect pixel", "expect",
     "max-iterations", "tolerance", "bake", "time", "set", "at"};
 
 Spec parse_spec(std::string_view source) {
@@ -243,6 +246,15 @@ Spec parse_spec(std::string_view source) {
       }
       spec.pixels.push_back({static_cast<int>((*v)[0]), static_cast<int>((*v)[1]),
                              {(*v)[2], (*v)[3], (*v)[4], (*v)[5]}, line_no});
+    } else if (keyword == "expect every pixel") {
+      auto v = numbers(value, 4);
+      if (!v) {
+        problem("'expect every pixel' needs four numbers r g b a");
+        continue;
+      }
+      if (spec.every_pixel) problem("a second 'expect every pixel'");
+      spec.every_pixel = Expected{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
+      spec.every_pixel_line = line_no;
     } else if (keyword == "expect error" || keyword == "expect warning") {
       auto d = parse_diagnostic(value, keyword == "expect error" ? Severity::Error : Severity::Warning);
       if (!d) {
@@ -279,7 +291,7 @@ Spec parse_spec(std::string_view source) {
   // Combinations.
   if (spec.annotations == 0) spec.problems.push_back("the file has no annotations: nothing is tested");
   const bool evaluates = !spec.at.empty() || !spec.expect.empty() || spec.bake ||
-                         !spec.pixels.empty() || spec.runtime_error;
+                         !spec.pixels.empty() || spec.every_pixel || spec.runtime_error;
   if (spec.expects_errors() && (evaluates || !spec.settings.empty() || spec.time))
     spec.problems.push_back("a file that must not compile cannot have evaluation annotations");
   if (spec.runtime_error) {
@@ -291,10 +303,10 @@ Spec parse_spec(std::string_view source) {
   } else if (spec.at.empty() && spec.expect.size() > 1) {
     spec.problems.push_back("several 'expect' lines need as many 'at' lines");
   }
-  if (spec.bake && spec.pixels.empty())
-    spec.problems.push_back("'bake' without any 'expect pixel'");
-  if (!spec.bake && !spec.pixels.empty())
-    spec.problems.push_back("'expect pixel' without 'bake'");
+  if (spec.bake && spec.pixels.empty() && !spec.every_pixel)
+    spec.problems.push_back("'bake' without any 'expect pixel' or 'expect every pixel'");
+  if (!spec.bake && (!spec.pixels.empty() || spec.every_pixel))
+    spec.problems.push_back("'expect pixel' or 'expect every pixel' without 'bake'");
   if (spec.bake) {
     for (const ExpectedPixel& p : spec.pixels)
       if (p.i >= (*spec.bake)[0] || p.j >= (*spec.bake)[1])
@@ -564,6 +576,22 @@ void check_bake(const std::string& where, const texture::Texture& tex, const Spe
                     << ": " << batched.pixels[first] << " vs " << reference.pixels[first];
     }
   }
+  if (spec.every_pixel) {
+    int wrong = 0;
+    for (int j = 0; j < reference.height; ++j) {
+      for (int i = 0; i < reference.width; ++i) {
+        const Rgba got{reference.at(i, j, 0), reference.at(i, j, 1), reference.at(i, j, 2),
+                       reference.at(i, j, 3)};
+        if (within(got, *spec.every_pixel, spec)) continue;
+        if (++wrong <= 3)
+          ADD_FAILURE() << where << ":" << spec.every_pixel_line << ": pixel " << i << ' ' << j
+                        << " expected " << expected_text(*spec.every_pixel) << ", got "
+                        << rgba_text(got);
+      }
+    }
+    if (wrong > 3)
+      ADD_FAILURE() << where << ":" << spec.every_pixel_line << ": " << wrong << " pixels in all differ";
+  }
   for (const ExpectedPixel& p : spec.pixels) {
     const Rgba got{reference.at(p.i, p.j, 0), reference.at(p.i, p.j, 1), reference.at(p.i, p.j, 2),
                    reference.at(p.i, p.j, 3)};
@@ -741,6 +769,8 @@ TEST(ConformanceSuite, RejectsMalformedAnnotations) {
       "// bake: 4x4\n",                                      // nothing to check on the bake
       "// bake: 2x2\n// expect pixel: 2 0 0 0 0 0\n",        // outside the image
       "// expect pixel: 0 0 0 0 0 0\n",                      // no bake
+      "// expect every pixel: 1 1 1 1\n",                    // no bake
+      "// bake: 2x2\n// expect every pixel: 1 1 1\n",        // three channels
       "// set: A\n// expect: 0 0 0 0\n",                     // no value
       "// tolerance: 1e-3\n",                                // checks nothing
       "// max-iterations: -3\n// expect: 0 0 0 0\n",         // not positive
@@ -748,6 +778,7 @@ TEST(ConformanceSuite, RejectsMalformedAnnotations) {
   };
   for (const char* text : bad) EXPECT_FALSE(parse_spec(text).problems.empty()) << text;
   EXPECT_TRUE(parse_spec("// expect: 0 0 0 0\n").problems.empty());
+  EXPECT_TRUE(parse_spec("// bake: 2x2\n// expect every pixel: 0 0 0 1\n").problems.empty());
   EXPECT_TRUE(parse_spec("// expect error: 1:2: x\n").problems.empty());
   EXPECT_TRUE(parse_spec("// a comment at: the end\n// expect: 1 1 1 1").problems.empty());
 }

@@ -169,7 +169,8 @@ Type Checker::expr(ExprPtr& e, Usage usage) {
       }
       break;
     case ExprKind::Length: {
-      const Type base = expr(e->args[0]);
+      // The length is part of the type: it reads nothing (Defer marks no use).
+      const Type base = expr(e->args[0], Usage::Defer);
       if (base.is_error()) return e->type = Type::error();
       if (!base.is_array()) {
         error(e->loc, "length() is only defined for arrays, not '" + base.name() + "'");
@@ -358,7 +359,8 @@ Type Checker::member(Expr& e, Usage usage) {
     error(e.loc, "'" + base.name() + "' has no member named '" + e.name + "'");
     return Type::error();
   }
-  if (!base.is_basic() || base.is_matrix()) {
+  // GLSL ES 3.00 has no scalar swizzles (f.x); desktop GLSL 4.20 added them.
+  if (!base.is_basic() || base.is_matrix() || base.is_scalar()) {
     error(e.loc, "cannot select '" + e.name + "' from a value of type '" + base.name() + "'");
     return Type::error();
   }

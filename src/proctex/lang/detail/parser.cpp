@@ -403,6 +403,9 @@ StmtPtr Parser::simple_statement() {
     const Qualifiers q = qualifiers();
     return declaration_statement(q);
   }
+  // `color c;`: two names in a row can only be a declaration whose type does not exist.
+  if (at(Tok::Identifier) && peek(1).kind == Tok::Identifier)
+    fail(peek().loc, "unknown type '" + std::string(peek().text) + "'");
   auto stmt = std::make_unique<Stmt>(StmtKind::Expr, peek().loc);
   stmt->expr = expression();
   expect(Tok::Semicolon, "after expression");

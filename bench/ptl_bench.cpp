@@ -215,5 +215,30 @@ void BM_bake_marble_2048_2threads(benchmark::State& state) {
 }
 BENCHMARK(BM_bake_marble_2048_2threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// ---- compiling: every texture of the library, source to executable, per iteration
+void BM_compile_library(benchmark::State& state) {
+  std::vector<std::pair<std::string, std::string>> sources;
+  for (const auto& entry : std::filesystem::directory_iterator(PROCTEX_EXAMPLES_DIR)) {
+    if (entry.path().extension() != ".ptl") continue;
+    std::ifstream file(entry.path());
+    std::ostringstream text;
+    text << file.rdbuf();
+    sources.emplace_back(entry.path().filename().string(), text.str());
+  }
+  for (auto _ : state) {
+    for (const auto& [name, source] : sources) {
+      const auto result = proctex::texture::Texture::compile(source, name);
+      if (!result.texture) state.SkipWithError(name.c_str());
+      benchmark::DoNotOptimize(result.texture.get());
+    }
+  }
+  // Seconds per texture (printed with an SI prefix: "170u" is 0.17 ms).
+  state.counters["time/texture"] = benchmark::Counter(
+      static_cast<double>(sources.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_compile_library)->Unit(benchmark::kMillisecond);
+
 }  // namespace
+
 BENCHMARK_MAIN();

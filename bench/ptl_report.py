@@ -30,7 +30,7 @@ marble = ptl["BM_marble_ptl"]["Mpoints/s"]
 print(f"\nPTL marble: {marble / OSL_BATCHED:.1f}x OSL's batched mode ({OSL_BATCHED:g} Mpoints/s per core, the issue's figure).")
 bake = ptl["BM_bake_marble_2048_2threads/real_time"]["Mpixels/s"]
 print(f"Baking 2048x2048 marble, 2 threads: {bake:.1f} Mpixels/s.")
-compile_ms = ptl["BM_compile_library"]["ms/texture"]
+compile_ms = ptl["BM_compile_library"]["time/texture"] * 1e3
 print(f"Compiling (source to executable, mean over the texture library): {compile_ms:.2f} ms per texture.")
 for key, text in (("BM_vm_batch_chain/1024", "batched, 256 lanes"),
                   ("BM_vm_scalar_chain/1024", "scalar reference")):

@@ -54,6 +54,7 @@ std::vector<Token> tokenize(std::string_view line) {
 
 // An error on the line being read; caught per line so that every bad line is reported.
 struct LineError {
+  LineError(std::uint32_t at_column, std::string text) : column(at_column), message(std::move(text)) {}
   std::uint32_t column;
   std::string message;
 };

@@ -3,24 +3,7 @@
 # message naming the option or line, exit status 2, no output file left behind).
 set -u
 proctex=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect_error STATUS PATTERN ARGS...: the command exits STATUS with one stderr line matching
-# PATTERN, and leaves no file in $dir/out.
-expect_error() {
-  local want=$1 pattern=$2
-  shift 2
-  rm -rf "$dir/out"; mkdir -p "$dir/out"
-  "$proctex" "$@" >"$dir/stdout" 2>"$dir/stderr" </dev/null
-  local status=$?
-  [ "$status" -eq "$want" ] || fail "$*: exit $status, want $want"
-  [ "$(wc -l <"$dir/stderr")" -eq 1 ] || fail "$*: stderr is not one line: $(cat "$dir/stderr")"
-  grep -q -- "$pattern" "$dir/stderr" || fail "$*: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
-  [ -z "$(ls -A "$dir/out")" ] || fail "$*: left files behind: $(ls -A "$dir/out")"
-}
+source "$(dirname "$0")/lib.sh"
 
 # Outputs of each kind.
 "$proctex" noise --type gradient --size 64x32 -o "$dir/g.png" || fail "png"

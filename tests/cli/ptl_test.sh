@@ -4,23 +4,7 @@
 set -u
 proctex=$1
 examples=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect_error STATUS PATTERN ARGS...: the command exits STATUS, stderr matches PATTERN, and
-# nothing is left in $dir/out.
-expect_error() {
-  local want=$1 pattern=$2
-  shift 2
-  rm -rf "$dir/out"; mkdir -p "$dir/out"
-  "$proctex" "$@" >"$dir/stdout" 2>"$dir/stderr" </dev/null
-  local status=$?
-  [ "$status" -eq "$want" ] || fail "$*: exit $status, want $want ($(cat "$dir/stderr"))"
-  grep -q -- "$pattern" "$dir/stderr" || fail "$*: stderr '$(cat "$dir/stderr")' lacks '$pattern'"
-  [ -z "$(ls -A "$dir/out")" ] || fail "$*: left files behind: $(ls -A "$dir/out")"
-}
+source "$(dirname "$0")/lib.sh"
 
 brick_sets=(--set BrickColor=1,0.3,0.2 --set MortarColor=0.8,0.8,0.8 --set BrickSize=0.3,0.15 --set BrickPct=0.9,0.85)
 
@@ -67,14 +51,14 @@ void main() {
     gl_FragColor = vec4(c, a)
 }
 PTL
-expect_error 1 "bad.ptl:3:15: error: 'posiiton' was not declared" check "$dir/bad.ptl"
+expect_failure 1 "bad.ptl:3:15: error: 'posiiton' was not declared" check "$dir/bad.ptl"
 grep -q "bad.ptl:4:" "$dir/stderr" || fail "second error not reported: $(cat "$dir/stderr")"
 grep -q "bad.ptl:6:" "$dir/stderr" || fail "missing ';' not reported: $(cat "$dir/stderr")"
 grep -q '^ *\^$' "$dir/stderr" || fail "no caret line"
-expect_error 1 "bad.ptl:3:15" bake "$dir/bad.ptl" --size 8x8 -o "$dir/out/x.png"
+expect_failure 1 "bad.ptl:3:15" bake "$dir/bad.ptl" --size 8x8 -o "$dir/out/x.png"
 printf 'varying vec3 Q;\nvoid main() { gl_FragColor = vec4(Q, 1.0); }\n' >"$dir/q.ptl"
-expect_error 1 "unknown input 'Q'" check "$dir/q.ptl"
-expect_error 1 "cannot open" check "$dir/missing.ptl"
+expect_failure 1 "unknown input 'Q'" check "$dir/q.ptl"
+expect_failure 1 "cannot open" check "$dir/missing.ptl"
 
 # An endless loop is a run-time error naming the line; no image is written.
 cat >"$dir/loop.ptl" <<'PTL'
@@ -85,7 +69,7 @@ void main() {
     gl_FragColor = vec4(x);
 }
 PTL
-expect_error 2 "loop.ptl:4: error: loop ran more than 1000 iterations" \
+expect_failure 2 "loop.ptl:4: error: loop ran more than 1000 iterations" \
   bake "$dir/loop.ptl" --size 8x8 --max-iterations 1000 -o "$dir/out/loop.png"
 
 # Bad options.
@@ -100,7 +84,7 @@ expect_error 2 "give -o OUTPUT or --points" bake "$examples/marble.ptl" --size 8
 expect_error 2 "unknown extension\|extension" bake "$examples/marble.ptl" --size 8x8 -o "$dir/out/x.bmpx"
 expect_error 2 "must end in .ir" run-ir "$examples/marble.ptl" --size 8x8 -o "$dir/out/x.png"
 printf '%%0:f = fsqrt %%1\n' >"$dir/bad.ir"
-expect_error 1 "bad.ir:1:8: error: unknown op 'fsqrt'" run-ir "$dir/bad.ir" --size 8x8 -o "$dir/out/x.png"
+expect_failure 1 "bad.ir:1:8: error: unknown op 'fsqrt'" run-ir "$dir/bad.ir" --size 8x8 -o "$dir/out/x.png"
 printf '1 2\n' >"$dir/p.txt"
 expect_error 2 "p.txt:1: expected 3 coordinates" bake "$examples/marble.ptl" --points "$dir/p.txt"
 

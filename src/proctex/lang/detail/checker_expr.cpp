@@ -14,21 +14,6 @@ bool is_scalar_of(const Type& t, Base b) { return t.is_scalar() && t.base == b; 
 
 std::string op_text(Tok op) { return std::string(spelling(op)); }
 
-Tok compound_base(Tok op) {
-  switch (op) {
-    case Tok::PlusAssign: return Tok::Plus;
-    case Tok::MinusAssign: return Tok::Minus;
-    case Tok::StarAssign: return Tok::Star;
-    case Tok::SlashAssign: return Tok::Slash;
-    case Tok::PercentAssign: return Tok::Percent;
-    case Tok::AmpAssign: return Tok::Amp;
-    case Tok::PipeAssign: return Tok::Pipe;
-    case Tok::CaretAssign: return Tok::Caret;
-    case Tok::ShlAssign: return Tok::Shl;
-    case Tok::ShrAssign: return Tok::Shr;
-    default: return Tok::End;
-  }
-}
 
 int swizzle_index(char c, int& set) {
   static const char* sets[3] = {"xyzw", "rgba", "stpq"};

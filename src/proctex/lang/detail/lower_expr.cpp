@@ -72,21 +72,6 @@ Op int_op(Tok op) {
   }
 }
 
-Tok compound_op(Tok op) {
-  switch (op) {
-    case Tok::PlusAssign: return Tok::Plus;
-    case Tok::MinusAssign: return Tok::Minus;
-    case Tok::StarAssign: return Tok::Star;
-    case Tok::SlashAssign: return Tok::Slash;
-    case Tok::PercentAssign: return Tok::Percent;
-    case Tok::AmpAssign: return Tok::Amp;
-    case Tok::PipeAssign: return Tok::Pipe;
-    case Tok::CaretAssign: return Tok::Caret;
-    case Tok::ShlAssign: return Tok::Shl;
-    case Tok::ShrAssign: return Tok::Shr;
-    default: return Tok::Plus;
-  }
-}
 
 Value slice(const Value& v, const Type& type, int offset) {
   Value out{type, {}};
@@ -410,7 +395,7 @@ Value Lowerer::assign(const Expr& e) {
   const LValue place = lvalue(*e.args[0]);
   const Value rhs = expr(*e.args[1]);
   const Value old = read(place);
-  const Value result = arithmetic(compound_op(e.op), old, rhs, place.type, e.loc);
+  const Value result = arithmetic(compound_base(e.op), old, rhs, place.type, e.loc);
   write(place, result, e.loc);
   return result;
 }

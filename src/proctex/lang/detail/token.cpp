@@ -31,4 +31,20 @@ bool is_precision_qualifier(Tok kind) {
   return kind == Tok::KwHighp || kind == Tok::KwMediump || kind == Tok::KwLowp;
 }
 
+Tok compound_base(Tok op) {
+  switch (op) {
+    case Tok::PlusAssign: return Tok::Plus;
+    case Tok::MinusAssign: return Tok::Minus;
+    case Tok::StarAssign: return Tok::Star;
+    case Tok::SlashAssign: return Tok::Slash;
+    case Tok::PercentAssign: return Tok::Percent;
+    case Tok::AmpAssign: return Tok::Amp;
+    case Tok::PipeAssign: return Tok::Pipe;
+    case Tok::CaretAssign: return Tok::Caret;
+    case Tok::ShlAssign: return Tok::Shl;
+    case Tok::ShrAssign: return Tok::Shr;
+    default: return Tok::End;
+  }
+}
+
 }  // namespace proctex::lang::detail

@@ -61,6 +61,8 @@ struct Token {
 // "';'", "identifier", "'vec3'", "end of file": for messages.
 std::string describe(Tok kind);
 std::string_view spelling(Tok kind);
+// The operator of a compound assignment: Plus for PlusAssign, ...; End for any other token.
+Tok compound_base(Tok op);
 bool is_type_keyword(Tok kind);
 bool is_precision_qualifier(Tok kind);
 

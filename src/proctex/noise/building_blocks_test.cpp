@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -116,6 +117,10 @@ TEST(Spline, PassesThroughInteriorKnotsAndIsContinuous) {
     EXPECT_LT(std::fabs(spline(x, knots) - spline(x - 0.001f, knots)), 0.05f);
   }
   EXPECT_EQ(spline(-1.0f, knots), spline(0.0f, knots));  // clamped
+  // NaN (mod(x, 0.0) in a texture, found by the fuzzer) takes the start; so does -inf.
+  EXPECT_EQ(spline(std::numeric_limits<float>::quiet_NaN(), knots), spline(0.0f, knots));
+  EXPECT_EQ(spline(-std::numeric_limits<float>::infinity(), knots), spline(0.0f, knots));
+  EXPECT_EQ(spline(std::numeric_limits<float>::infinity(), knots), spline(1.0f, knots));
   EXPECT_THROW(spline(0.5f, std::vector<float>{1.0f, 2.0f, 3.0f}), UserError);
 }
 

@@ -23,7 +23,9 @@ struct Span {
 
 Span locate(float x, std::size_t knots) {
   const std::size_t spans = knots - 3;
-  const float u = std::clamp(x, 0.0f, 1.0f) * static_cast<float>(spans);
+  // NaN takes the start of the curve (std::clamp would pass it on, and NaN has no span).
+  const float c = x >= 0.0f ? std::min(x, 1.0f) : 0.0f;
+  const float u = c * static_cast<float>(spans);
   std::size_t span = static_cast<std::size_t>(u);
   span = std::min(span, spans - 1);
   return {span, u - static_cast<float>(span)};

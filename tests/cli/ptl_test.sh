@@ -37,7 +37,7 @@ cmp -s "$dir/a.npy" "$dir/b.npy" || fail "run-ir gives other bits than bake"
 
 # check and info.
 "$proctex" check "$examples/stars.ptl" >/dev/null || fail "check on a good texture"
-"$proctex" info "$examples/brick2.ptl" | grep -q 'uniform:  vec2 BrickSize = 0.25,0.100000001' ||
+"$proctex" info "$examples/brick2.ptl" | grep -q 'uniform:  vec2 BrickSize = 0.25,0.1' ||
   fail "info: $("$proctex" info "$examples/brick2.ptl")"
 "$proctex" info --json "$examples/brick.ptl" | grep -q '"MCposition"\|"P"' || fail "info --json inputs"
 "$proctex" info --json "$examples/water.ptl" | grep -q '"role": "normal"' || fail "info --json outputs"

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <initializer_list>
 #include <vector>
 
@@ -47,8 +48,12 @@ std::string constant_text(Type type, std::uint32_t bits) {
       const float value = bits_float(bits);
       if (std::isnan(value)) return "nan";
       if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+      // The shortest text that reads back as the same float: 0.6, not 0.600000024.
       char text[32];
-      std::snprintf(text, sizeof text, "%.9g", static_cast<double>(value));
+      for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));
+        if (std::strtof(text, nullptr) == value) break;
+      }
       return text;
     }
   }

@@ -24,29 +24,65 @@ void check(const BakeOptions& options) {
     throw UserError("--region: x0 = x1 or y0 = y1 leaves nothing to bake");
 }
 
-// The samples of one strip of pixel rows, laid out as 2x2 quads for the executor.
-struct Strip {
-  std::vector<float> px, py, pz, u, v;
-  std::vector<float> r, g, b, a, opacity;
-  void resize(std::size_t lanes) {
-    for (auto* plane : {&px, &py, &pz, &u, &v, &r, &g, &b, &a, &opacity}) plane->assign(lanes, 0.0f);
+// Where the lanes of one row of quads sit. A row of quads covers sample rows `upper` (window
+// y + 1, lanes 2 and 3 of each quad) and `lower` = upper + 1 (lanes 0 and 1); everything that
+// depends only on the column is the same for every row of quads, so it is computed once.
+struct QuadLayout {
+  std::size_t lanes = 0;
+  std::vector<float> u, px, pz;          // per lane
+  std::vector<std::uint32_t> column;     // per lane: its pixel column, or kOutside
+  static constexpr std::uint32_t kOutside = 0xffffffffu;
+
+  QuadLayout(std::size_t sample_width, int n, float x0, float x1) {
+    const std::size_t quad_columns = (sample_width + 1) / 2;
+    lanes = quad_columns * 4;
+    u.resize(lanes);
+    px.resize(lanes);
+    pz.assign(lanes, 0.0f);
+    column.resize(lanes);
+    for (std::size_t lane = 0; lane < lanes; ++lane) {
+      const std::size_t sx = 2 * (lane >> 2) + (lane & 1);
+      u[lane] = (static_cast<float>(sx) + 0.5f) / static_cast<float>(sample_width);
+      px[lane] = x0 + u[lane] * (x1 - x0);
+      column[lane] = sx < sample_width ? static_cast<std::uint32_t>(sx / n) : kOutside;
+    }
   }
 };
+
+// One thread's buffers for a row of quads: the varying v and P.y, and the outputs.
+struct QuadRow {
+  std::vector<float> v, py, r, g, b, a, opacity;
+  explicit QuadRow(std::size_t lanes) {
+    for (auto* plane : {&v, &py, &r, &g, &b, &a, &opacity}) plane->assign(lanes, 0.0f);
+  }
+};
+
+constexpr std::size_t kUnitsPerChunk = 8;
 
 }  // namespace
 
 image::Image bake(const Texture& texture, const vm::ParameterValues& parameters,
                   const BakeOptions& options) {
+  image::Image image;
+  bake_into(texture, parameters, options, image);
+  return image;
+}
+
+void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
+               const BakeOptions& options, image::Image& image) {
   check(options);
   const int n = options.spp;
   const std::size_t width = static_cast<std::size_t>(options.width);
+  const std::size_t height = static_cast<std::size_t>(options.height);
   const std::size_t sample_width = width * n;
-  const std::size_t sample_height = static_cast<std::size_t>(options.height) * n;
-  const std::size_t quad_columns = (sample_width + 1) / 2;
+  const std::size_t sample_height = height * n;
   // One work unit is two pixel rows: 2n sample rows, n rows of quads, for any n.
-  const std::size_t units = (static_cast<std::size_t>(options.height) + 1) / 2;
+  const std::size_t units = (height + 1) / 2;
   const auto [x0, y0, x1, y1] = options.region;
-  image::Image image(options.width, options.height, 4);
+  const QuadLayout layout(sample_width, n, x0, x1);
+  const std::size_t lanes = layout.lanes;
+  if (image.width != options.width || image.height != options.height || image.channels != 4)
+    image = image::Image(options.width, options.height, 4);
   const float weight = 1.0f / static_cast<float>(n * n);
 
   EvaluatorOptions evaluator_options;
@@ -55,65 +91,59 @@ image::Image bake(const Texture& texture, const vm::ParameterValues& parameters,
   evaluator_options.time = options.time;
   if (options.tileable) evaluator_options.tile = {x1 - x0, y1 - y0};
 
-  parallel_for_chunks(units, 1, options.threads, [&](std::size_t begin, std::size_t end) {
+  // Chunks of several units: each chunk builds its own executor (registers, noise tables).
+  parallel_for_chunks(units, kUnitsPerChunk, options.threads, [&](std::size_t begin, std::size_t end) {
     Evaluator evaluator(texture, parameters, evaluator_options);
-    Strip strip;
-    const std::size_t lanes = quad_columns * 4;
-    strip.resize(lanes);
+    QuadRow row(lanes);
+    vm::ShadingBatch batch;
+    batch.count = lanes;
+    batch.quads = true;
+    batch.P[0] = layout.px.data();
+    batch.P[1] = row.py.data();
+    batch.P[2] = layout.pz.data();
+    batch.uv[0] = layout.u.data();
+    batch.uv[1] = row.v.data();
+    vm::OutputBatch out;
+    out.color[0] = row.r.data();
+    out.color[1] = row.g.data();
+    out.color[2] = row.b.data();
+    out.color[3] = row.a.data();
+    out.opacity = row.opacity.data();
     std::vector<float> accumulator(2 * width * 4);
     for (std::size_t unit = begin; unit < end; ++unit) {
       std::fill(accumulator.begin(), accumulator.end(), 0.0f);
       for (std::size_t quad_row = 0; quad_row < static_cast<std::size_t>(n); ++quad_row) {
-        // Sample rows (from the top) of this quad row: `upper` is window y + 1.
-        const std::size_t lower = unit * 2 * n + 2 * quad_row + 1, upper = lower - 1;
-        for (std::size_t q = 0; q < quad_columns; ++q)
-          for (std::size_t k = 0; k < 4; ++k) {
-            const std::size_t lane = 4 * q + k;
-            const std::size_t sx = 2 * q + (k & 1), sy = (k & 2) ? upper : lower;
-            const float u = (static_cast<float>(sx) + 0.5f) / static_cast<float>(sample_width);
-            const float v = 1.0f - (static_cast<float>(sy) + 0.5f) / static_cast<float>(sample_height);
-            strip.u[lane] = u;
-            strip.v[lane] = v;
-            strip.px[lane] = x0 + u * (x1 - x0);
-            strip.py[lane] = y0 + v * (y1 - y0);
-          }
-        vm::ShadingBatch batch;
-        batch.count = lanes;
-        batch.quads = true;
-        batch.P[0] = strip.px.data();
-        batch.P[1] = strip.py.data();
-        batch.P[2] = strip.pz.data();
-        batch.uv[0] = strip.u.data();
-        batch.uv[1] = strip.v.data();
-        vm::OutputBatch out;
-        out.color[0] = strip.r.data();
-        out.color[1] = strip.g.data();
-        out.color[2] = strip.b.data();
-        out.color[3] = strip.a.data();
-        out.opacity = strip.opacity.data();
-        evaluator.run(batch, out);
-        // Box filter: each sample adds to its pixel, in a fixed order.
+        // Sample rows from the top; `upper` is window y + 1 (lanes 2 and 3).
+        const std::size_t upper = unit * 2 * n + 2 * quad_row, lower = upper + 1;
+        const float v_of[2] = {
+            1.0f - (static_cast<float>(lower) + 0.5f) / static_cast<float>(sample_height),
+            1.0f - (static_cast<float>(upper) + 0.5f) / static_cast<float>(sample_height)};
+        const float py_of[2] = {y0 + v_of[0] * (y1 - y0), y0 + v_of[1] * (y1 - y0)};
         for (std::size_t lane = 0; lane < lanes; ++lane) {
-          const std::size_t k = lane & 3, q = lane >> 2;
-          const std::size_t sx = 2 * q + (k & 1), sy = (k & 2) ? upper : lower;
-          if (sx >= sample_width || sy >= sample_height) continue;
-          const std::size_t row = sy / n - unit * 2, column = sx / n;
-          float* pixel = &accumulator[(row * width + column) * 4];
-          pixel[0] += strip.r[lane] * weight;
-          pixel[1] += strip.g[lane] * weight;
-          pixel[2] += strip.b[lane] * weight;
-          pixel[3] += strip.a[lane] * strip.opacity[lane] * weight;
+          const std::size_t up = (lane >> 1) & 1;
+          row.v[lane] = v_of[up];
+          row.py[lane] = py_of[up];
+        }
+        evaluator.run(batch, out);
+        // Box filter: each sample adds to its pixel, in a fixed order. The rows of this quad
+        // row within the unit's two pixel rows (a sample row past the image is dropped).
+        const std::size_t pixel_row[2] = {lower < sample_height ? lower / n - unit * 2 : 2,
+                                          upper < sample_height ? upper / n - unit * 2 : 2};
+        for (std::size_t lane = 0; lane < lanes; ++lane) {
+          const std::size_t y = pixel_row[(lane >> 1) & 1];
+          const std::uint32_t x = layout.column[lane];
+          if (y > 1 || x == QuadLayout::kOutside) continue;
+          float* pixel = &accumulator[(y * width + x) * 4];
+          pixel[0] += row.r[lane] * weight;
+          pixel[1] += row.g[lane] * weight;
+          pixel[2] += row.b[lane] * weight;
+          pixel[3] += row.a[lane] * row.opacity[lane] * weight;
         }
       }
-      for (std::size_t row = 0; row < 2; ++row) {
-        const std::size_t y = unit * 2 + row;
-        if (y >= static_cast<std::size_t>(options.height)) break;
-        std::copy_n(&accumulator[row * width * 4], width * 4,
-                    &image.pixels[y * width * 4]);
-      }
+      for (std::size_t y = 0; y < 2 && unit * 2 + y < height; ++y)
+        std::copy_n(&accumulator[y * width * 4], width * 4, &image.pixels[(unit * 2 + y) * width * 4]);
     }
   });
-  return image;
 }
 
 }  // namespace proctex::texture

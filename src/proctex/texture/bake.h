@@ -34,4 +34,9 @@ struct BakeOptions {
 image::Image bake(const Texture& texture, const vm::ParameterValues& parameters,
                   const BakeOptions& options);
 
+// As bake(), into `image`, whose storage is reused when it already has the size (a fresh 64 MB
+// image costs more to fault in, on some machines, than baking a simple texture into it).
+void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
+               const BakeOptions& options, image::Image& image);
+
 }  // namespace proctex::texture

@@ -209,6 +209,7 @@ void BM_bake_marble_2048_2threads(benchmark::State& state) {
   // The image is reused, as a viewer or renderer reuses its frame buffer: the first touch of a
   // fresh 64 MB buffer (page faults) is not the texture's cost.
   proctex::image::Image image;
+  proctex::texture::bake_into(*texture, parameters, options, image);  // faults the buffer in
   for (auto _ : state) {
     proctex::texture::bake_into(*texture, parameters, options, image);
     benchmark::DoNotOptimize(image.pixels.data());

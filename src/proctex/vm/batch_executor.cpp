@@ -38,6 +38,8 @@ struct BatchExecutor::State {
   std::vector<float> scratch_in, scratch_out;
   std::vector<Bits> scratch_bits;
   std::vector<float> knots;
+  std::vector<noise::Colour> colour_knots;
+  std::vector<float> colour_out;
 
   bool quads = false;
   std::size_t n = 0;  // lanes in the current chunk
@@ -279,6 +281,20 @@ void BatchExecutor::State::run_spline(const DecodedInstruction& in) {
     std::memcpy(t, plane(src[0]), n * sizeof(float));
     scratch_bits.resize(in.src_count);
     for (std::size_t i = 1; i < in.src_count; ++i) scratch_bits[i] = slots[src[i]];
+    if (k == 3) {
+      // A colour map: one pass that finds each lane's span once for all three channels (the
+      // same per-channel arithmetic as three passes, so the same bits).
+      colour_knots.resize(knot_count);
+      for (std::size_t j = 0; j < knot_count; ++j)
+        for (std::uint32_t c = 0; c < 3; ++c)
+          colour_knots[j][c] = std::bit_cast<float>(scratch_bits[1 + j * 3 + c]);
+      colour_out.resize(3 * kBatchLanes);
+      float* rgb[3] = {colour_out.data(), colour_out.data() + kBatchLanes,
+                       colour_out.data() + 2 * kBatchLanes};
+      noise::spline(t, n, colour_knots, rgb[0], rgb[1], rgb[2]);
+      for (std::uint32_t c = 0; c < 3; ++c) std::memcpy(plane(dst[c]), rgb[c], n * sizeof(float));
+      return;
+    }
     for (std::uint32_t c = 0; c < k; ++c) {
       detail::gather_knots(k, c, scratch_bits.data() + 1, knot_count, knots);
       noise::spline(t, n, knots, scratch_out.data());

@@ -79,6 +79,10 @@ Parser::Qualifiers Parser::qualifiers() {
   q.loc = peek().loc;
   for (;;) {
     const Tok kind = peek().kind;
+    if (is_ignored_qualifier(kind)) {
+      next();
+      continue;
+    }
     switch (kind) {
       case Tok::KwConst: q.is_const = true; break;
       case Tok::KwUniform: q.uniform = true; break;
@@ -86,16 +90,6 @@ Parser::Qualifiers Parser::qualifiers() {
       case Tok::KwOut: q.out = true; break;
       case Tok::KwInout: q.inout = true; break;
       case Tok::KwVarying: q.varying = true; break;
-      case Tok::KwHighp:
-      case Tok::KwMediump:
-      case Tok::KwLowp:
-      case Tok::KwInvariant:
-      case Tok::KwFlat:
-      case Tok::KwSmooth:
-      case Tok::KwCentroid:
-        // Precision and interpolation qualifiers are accepted and ignored.
-        next();
-        continue;
       case Tok::KwLayout: {
         // layout(location = 0) and the like: accepted and ignored.
         next();
@@ -134,16 +128,10 @@ bool Parser::at_declaration_start() const {
     case Tok::KwOut:
     case Tok::KwInout:
     case Tok::KwVarying:
-    case Tok::KwHighp:
-    case Tok::KwMediump:
-    case Tok::KwLowp:
-    case Tok::KwInvariant:
-    case Tok::KwFlat:
-    case Tok::KwSmooth:
-    case Tok::KwCentroid:
     case Tok::KwLayout: return true;
     default: break;
   }
+  if (is_ignored_qualifier(peek().kind)) return true;
   if (!at_type_start()) return false;
   // `vec3(...)` at the start of a statement is a constructor expression, not a declaration.
   if (is_type_keyword(peek().kind) && peek(1).kind == Tok::LParen) return false;

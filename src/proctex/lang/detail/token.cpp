@@ -27,6 +27,11 @@ bool is_type_keyword(Tok kind) {
   return kind >= Tok::KwVoid && kind <= Tok::KwMat4x4;
 }
 
+bool is_ignored_qualifier(Tok kind) {
+  return is_precision_qualifier(kind) || kind == Tok::KwInvariant || kind == Tok::KwFlat ||
+         kind == Tok::KwSmooth || kind == Tok::KwCentroid;
+}
+
 bool is_precision_qualifier(Tok kind) {
   return kind == Tok::KwHighp || kind == Tok::KwMediump || kind == Tok::KwLowp;
 }

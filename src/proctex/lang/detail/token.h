@@ -65,5 +65,7 @@ std::string_view spelling(Tok kind);
 Tok compound_base(Tok op);
 bool is_type_keyword(Tok kind);
 bool is_precision_qualifier(Tok kind);
+// Qualifiers PTL accepts and ignores: precision (highp, ...) and interpolation (flat, ...).
+bool is_ignored_qualifier(Tok kind);
 
 }  // namespace proctex::lang::detail

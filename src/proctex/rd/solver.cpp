@@ -13,9 +13,8 @@
 #include <optional>
 #include <string>
 
-#include <xmmintrin.h>
-
 #include "proctex/base/error.h"
+#include "proctex/base/float_mode.h"
 #include "proctex/base/parallel.h"
 #include "proctex/rd/detail/kernels.h"
 #include "proctex/rd/detail/rows.h"
@@ -235,15 +234,13 @@ class Engine {
     parallel_for_chunks(bands, 1, options_.threads, [&](std::size_t begin, std::size_t end) {
       // Flush denormals (and treat them as zero) while stepping: concentrations decaying
       // towards 0 would otherwise spend most of their time in slow denormal arithmetic.
-      const unsigned int saved_csr = _mm_getcsr();
-      _mm_setcsr(saved_csr | 0x8040u);  // FTZ | DAZ
+      const FlushDenormals flush;
       std::unique_ptr<Workspace> ws = acquire();
       for (std::size_t b = begin; b < end; ++b) {
         const int b0 = static_cast<int>(b) * band_;
         run_band(*ws, b0, std::min(height_, b0 + band_), count, time);
       }
       release(std::move(ws));
-      _mm_setcsr(saved_csr);
     });
     std::swap(current_, next_);
   }

@@ -43,7 +43,11 @@ float Filter::weight_1d(float d) const {
 
 TileFilm::TileFilm(int x0, int y0, int x1, int y1, const Filter& filter, int channels)
     : filter_(filter), channels_(channels) {
-  const int margin = static_cast<int>(std::ceil(filter.radius()));
+  reset(x0, y0, x1, y1);
+}
+
+void TileFilm::reset(int x0, int y0, int x1, int y1) {
+  const int margin = static_cast<int>(std::ceil(filter_.radius()));
   x0_ = x0 - margin;
   y0_ = y0 - margin;
   w_ = x1 - x0 + 2 * margin;

@@ -38,6 +38,8 @@ struct Sample {
 class TileFilm {
  public:
   TileFilm(int x0, int y0, int x1, int y1, const Filter& filter, int channels);
+  // Covers another tile, zeroed, keeping the storage (a fresh buffer per tile costs page faults).
+  void reset(int x0, int y0, int x1, int y1);
   void add(const Sample& s);
   int x0() const { return x0_; }
   int y0() const { return y0_; }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 
+#include "proctex/base/float_mode.h"
 #include "proctex/base/hash.h"
 #include "proctex/base/parallel.h"
 #include "proctex/render/camera.h"
@@ -17,15 +18,21 @@
 namespace proctex::render {
 namespace {
 
-constexpr int kTile = 16;
+// Film tiles are kTile pixels square; within a tile, camera rays are traced kBlock x kBlock
+// pixels at a time. The two are separate because they trade different costs: a tile's film
+// buffer and its merge cost per tile, so tiles should be large; a generation's rays, hits and
+// VM planes should stay in the core's cache (a 16x16-pixel block at 9 samples per pixel did not,
+// and ran 1.4x slower than 8x8).
+constexpr int kTile = 32;
+constexpr int kBlock = 8;
 
-// The camera rays of one tile: spp x spp strata per pixel; within a stratum, one jitter per
+// The camera rays of one block: spp x spp strata per pixel; within a stratum, one jitter per
 // 2x2 quad, so the quad's four rays are exactly one pixel apart. Lane order is the VM's: the
 // lower row first (y up), then the row above.
 void camera_rays(const CameraRays& camera, int x0, int y0, int width, int height, int spp,
                  detail::Generation& gen, std::vector<Sample>& samples) {
   // Sized once and filled in place: growing four vectors ray by ray was a tenth of the time.
-  const std::size_t count = static_cast<std::size_t>(kTile * kTile * spp * spp);
+  const std::size_t count = static_cast<std::size_t>(kBlock * kBlock * spp * spp);
   gen.quads = true;
   gen.depth = 0;
   gen.rays.resize(count);
@@ -36,8 +43,8 @@ void camera_rays(const CameraRays& camera, int x0, int y0, int width, int height
   std::size_t i = 0;
   for (int sy = 0; sy < spp; ++sy) {
     for (int sx = 0; sx < spp; ++sx) {
-      for (int qy = y0; qy < y0 + kTile; qy += 2) {
-        for (int qx = x0; qx < x0 + kTile; qx += 2) {
+      for (int qy = y0; qy < y0 + kBlock; qy += 2) {
+        for (int qx = x0; qx < x0 + kBlock; qx += 2) {
           SplitMix64 random(mix64((static_cast<std::uint64_t>(qy) << 40) ^
                                   (static_cast<std::uint64_t>(qx) << 16) ^
                                   static_cast<std::uint64_t>(sy * spp + sx)));
@@ -61,6 +68,46 @@ void camera_rays(const CameraRays& camera, int x0, int y0, int width, int height
   }
 }
 
+// Adds finished tile films to the film in tile order, whatever order they finish in, so each
+// pixel's sum is formed in the same order for any thread count; merged buffers are reused.
+class OrderedMerge {
+ public:
+  OrderedMerge(Film& film, std::size_t tiles, const Filter& filter, int channels)
+      : film_(film), filter_(filter), channels_(channels), waiting_(tiles) {}
+
+  std::unique_ptr<TileFilm> acquire(int x0, int y0, int x1, int y1) {
+    std::unique_ptr<TileFilm> tile;
+    {
+      std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        tile = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    if (!tile) return std::make_unique<TileFilm>(x0, y0, x1, y1, filter_, channels_);
+    tile->reset(x0, y0, x1, y1);
+    return tile;
+  }
+
+  void finish(std::size_t index, std::unique_ptr<TileFilm> tile) {
+    std::lock_guard lock(mutex_);
+    waiting_[index] = std::move(tile);
+    while (next_ < waiting_.size() && waiting_[next_]) {
+      film_.merge(*waiting_[next_]);
+      free_.push_back(std::move(waiting_[next_]));
+      ++next_;
+    }
+  }
+
+ private:
+  Film& film_;
+  const Filter& filter_;
+  int channels_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<TileFilm>> waiting_, free_;
+  std::size_t next_ = 0;
+};
+
 }  // namespace
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
@@ -74,9 +121,11 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   const int tiles_x = (settings.width + kTile - 1) / kTile;
   const int tiles_y = (settings.height + kTile - 1) / kTile;
   const std::size_t tiles = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
-  std::vector<std::unique_ptr<TileFilm>> results(tiles);
+  Film film(settings.width, settings.height, channels);
+  OrderedMerge merge(film, tiles, filter, channels);
   std::atomic<double> rays{0.0};
   std::atomic<int> done{0};
+  std::atomic<std::size_t> next_tile{0};
   std::mutex progress_mutex;
 
   // Texture evaluators are kept per thread and reused from tile to tile: making one allocates
@@ -90,29 +139,39 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     pool.pop_back();
     return shaders;
   };
-  parallel_for_chunks(tiles, 1, options.threads, [&](std::size_t begin, std::size_t end) {
+  // One worker per thread, each taking the next tile in order: tiles then finish nearly in
+  // order, and few wait to be merged.
+  const int workers = options.threads > 0 ? options.threads : hardware_threads();
+  parallel_for_chunks(static_cast<std::size_t>(workers), 1, workers,
+                      [&](std::size_t, std::size_t) {
+    const FlushDenormals flush;  // see float_mode.h
     std::unique_ptr<detail::Shaders> owned = acquire();
     detail::Shaders& shaders = *owned;
-    for (std::size_t t = begin; t < end; ++t) {
+    // Kept per thread, like the shading scratch (see shading.cpp).
+    thread_local std::vector<Sample> samples;
+    thread_local detail::Generation ping, pong;
+    for (std::size_t t = next_tile++; t < tiles; t = next_tile++) {
       const int x0 = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * kTile;
       const int y0 = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * kTile;
-      // Kept per thread, like the shading scratch (see shading.cpp).
-      thread_local std::vector<Sample> samples;
-      thread_local detail::Generation ping, pong;
-      camera_rays(camera, x0, y0, settings.width, settings.height, settings.spp, ping, samples);
+      const int x1 = std::min(x0 + kTile, settings.width);
+      const int y1 = std::min(y0 + kTile, settings.height);
+      std::unique_ptr<TileFilm> tile = merge.acquire(x0, y0, x1, y1);
       detail::ShadeStats stats;
-      detail::Generation* gen = &ping;
-      detail::Generation* next = &pong;
-      while (gen->size() > 0) {
-        detail::shade(prepared, embree.handle(), shaders, *gen, *next, samples, stats);
-        std::swap(gen, next);
+      for (int by = y0; by < y1; by += kBlock) {
+        for (int bx = x0; bx < x1; bx += kBlock) {
+          camera_rays(camera, bx, by, settings.width, settings.height, settings.spp, ping,
+                      samples);
+          detail::Generation* gen = &ping;
+          detail::Generation* next = &pong;
+          while (gen->size() > 0) {
+            detail::shade(prepared, embree.handle(), shaders, *gen, *next, samples, stats);
+            std::swap(gen, next);
+          }
+          for (const Sample& s : samples)
+            if (s.on_film) tile->add(s);
+        }
       }
-      auto film = std::make_unique<TileFilm>(x0, y0, std::min(x0 + kTile, settings.width),
-                                             std::min(y0 + kTile, settings.height), filter,
-                                             channels);
-      for (const Sample& s : samples)
-        if (s.on_film) film->add(s);
-      results[t] = std::move(film);
+      merge.finish(t, std::move(tile));
       double expected = rays.load();
       while (!rays.compare_exchange_weak(expected, expected + stats.rays)) {
       }
@@ -126,8 +185,6 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     pool.push_back(std::move(owned));
   });
 
-  Film film(settings.width, settings.height, channels);
-  for (const auto& tile : results) film.merge(*tile);
   RenderResult result;
   result.color = film.channels(0, 3);
   if (options.aovs) {

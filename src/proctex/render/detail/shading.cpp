@@ -325,7 +325,7 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       if (!active[s]) continue;
       const int lane = lanes[s];
       const RTCRayHit& r = gen.rays[static_cast<std::size_t>(lane)];
-      Surface f;
+      Surface& f = surfaces.emplace_back();  // in place, as the shadow rays below
       f.lane = lane;
       const Vec3f dir = ray_direction(r);
       f.position = ray_origin(r) + dir * r.ray.tfar;
@@ -356,14 +356,19 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       f.reflectivity = channel(2, material.reflectivity);
       f.transmission = channel(3, material.transmission);
       f.ior = channel(4, material.ior);
-      surfaces.push_back(f);
     }
   }
 
   // Lights, with one stream of shadow rays for the whole generation.
   const float eps = 1e-3f;
   thread_local std::vector<RTCRay> shadows;
-  thread_local std::vector<std::pair<std::size_t, std::size_t>> shadow_of;  // (surface, light)
+  // Each lit (surface, light) pair, and its shadow ray, or kUntested for a light without shadows.
+  struct LightPath {
+    std::size_t surface, light, shadow;
+    Vec3f to_light;
+  };
+  constexpr std::size_t kUntested = ~std::size_t{0};
+  thread_local std::vector<LightPath> shadow_of;
   shadows.clear();
   shadow_of.clear();
   for (std::size_t si = 0; si < surfaces.size(); ++si) {
@@ -380,19 +385,26 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
         to_light = normalize(light.direction) * -1.0f;
       }
       if (dot(f.shading_normal, to_light) <= 0.0f) continue;
-      RTCRay s{};
+      if (!light.shadows) {
+        shadow_of.push_back({si, li, kUntested, to_light});
+        continue;
+      }
+      shadow_of.push_back({si, li, shadows.size(), to_light});
+      // Written in place: a ray built on the stack and copied in stalled on store forwarding.
+      RTCRay& s = shadows.emplace_back();
       const Vec3f o = f.position + f.geometric_normal * eps;
       s.org_x = o[0];
       s.org_y = o[1];
       s.org_z = o[2];
+      s.tnear = 0.0f;
       s.dir_x = to_light[0];
       s.dir_y = to_light[1];
       s.dir_z = to_light[2];
-      s.tnear = 0.0f;
-      s.tfar = light.shadows ? distance : -0.0f;  // no shadow test: a ray that cannot hit
+      s.time = 0.0f;
+      s.tfar = distance;
       s.mask = 0xffffffffu;
-      shadows.push_back(s);
-      shadow_of.emplace_back(si, li);
+      s.id = 0;
+      s.flags = 0;
     }
   }
   if (!shadows.empty()) {
@@ -401,25 +413,16 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
     // Shadow rays of camera hits come in pixel order and all head for the same few lights:
     // coherent enough for Embree's packet traversal.
     if (gen.quads) shadow_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    thread_local std::vector<RTCRay> tested;
-    tested.clear();
-    for (const RTCRay& s : shadows)
-      if (s.tfar > 0.0f) tested.push_back(s);
-    rtcOccluded1M(embree, &shadow_context, tested.data(), static_cast<unsigned>(tested.size()),
+    rtcOccluded1M(embree, &shadow_context, shadows.data(), static_cast<unsigned>(shadows.size()),
                   sizeof(RTCRay));
-    stats.rays += static_cast<double>(tested.size());
-    std::size_t t = 0;
-    for (RTCRay& s : shadows)
-      if (s.tfar > 0.0f) s.tfar = tested[t++].tfar;
+    stats.rays += static_cast<double>(shadows.size());
   }
   thread_local std::vector<Vec3f> lit;
   lit.assign(surfaces.size(), vec3(0.0f, 0.0f, 0.0f));
-  for (std::size_t k = 0; k < shadows.size(); ++k) {
-    if (shadows[k].tfar == -kInfinity) continue;  // occluded
-    const auto [si, li] = shadow_of[k];
+  for (const auto& [si, li, k, l] : shadow_of) {
+    if (k != kUntested && shadows[k].tfar == -kInfinity) continue;  // occluded
     const Surface& f = surfaces[si];
     const Light& light = description.lights[li];
-    const Vec3f l = vec3(shadows[k].dir_x, shadows[k].dir_y, shadows[k].dir_z);
     const Vec3f h = normalize(l + f.view);
     const float diffuse = f.diffuse * std::max(0.0f, dot(f.shading_normal, l));
     const float highlight =

@@ -102,14 +102,44 @@ void Film::merge(const TileFilm& tile) {
   }
 }
 
-image::Image Film::channels(int first, int count) const {
-  image::Image out(width_, height_, count);
-  for (std::size_t i = 0; i < out.pixel_count(); ++i) {
-    const float w = weights_[i];
-    for (int c = 0; c < count; ++c)
-      out.pixels[i * count + c] = w > 0.0f ? sums_[i * channels_ + first + c] / w : 0.0f;
+FilmImages FilmImages::allocate(int width, int height, bool aovs) {
+  FilmImages out;
+  out.color = image::Image(width, height, 3);
+  if (aovs) {
+    out.normal = image::Image(width, height, 3);
+    out.depth = image::Image(width, height, 1);
+    out.albedo = image::Image(width, height, 3);
   }
   return out;
+}
+
+Film::Film(int width, int height, int channels)
+    : width_(width), height_(height), channels_(channels),
+      sums_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+            static_cast<std::size_t>(channels)),
+      weights_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {}
+
+void Film::resolve(int x0, int y0, int x1, int y1, FilmImages& out) const {
+  struct Target {
+    image::Image* image;
+    int first;
+  };
+  const Target targets[] = {{&out.color, 0}, {&out.normal, 3}, {&out.depth, 6}, {&out.albedo, 7}};
+  for (const Target& t : targets) {
+    if (t.image->pixels.empty() || t.first + t.image->channels > channels_) continue;
+    const int count = t.image->channels;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                              static_cast<std::size_t>(x);
+        const float w = weights_[i];
+        const float* sum = sums_.data() + i * static_cast<std::size_t>(channels_) +
+                           static_cast<std::size_t>(t.first);
+        float* pixel = t.image->pixels.data() + i * static_cast<std::size_t>(count);
+        for (int c = 0; c < count; ++c) pixel[c] = w > 0.0f ? sum[c] / w : 0.0f;
+      }
+    }
+  }
 }
 
 image::Image to_srgb(const image::Image& linear) {

@@ -4,6 +4,7 @@
 // fixed order, so the image does not depend on which thread rendered which tile.
 #include <vector>
 
+#include "proctex/base/page_buffer.h"
 #include "proctex/image/image.h"
 #include "proctex/render/scene.h"
 
@@ -56,19 +57,25 @@ class TileFilm {
   std::vector<float> sums_, weights_;
 };
 
+// The images a film resolves into: colour, and with the AOVs normal, depth and albedo.
+struct FilmImages {
+  image::Image color, normal, depth, albedo;
+  // Images of the film's size, zero-filled; the AOVs only when `aovs`.
+  static FilmImages allocate(int width, int height, bool aovs);
+};
+
 class Film {
  public:
-  Film(int width, int height, int channels)
-      : width_(width), height_(height), channels_(channels),
-        sums_(static_cast<std::size_t>(width) * height * static_cast<std::size_t>(channels), 0.0f),
-        weights_(static_cast<std::size_t>(width) * height, 0.0f) {}
+  Film(int width, int height, int channels);
   void merge(const TileFilm& tile);
-  // Channels [first, first + count) divided by the filter weight.
-  image::Image channels(int first, int count) const;
+  // Divides the sums of pixels [x0, x1) x [y0, y1) by their filter weights into `out`, made by
+  // FilmImages::allocate for this film (with the AOVs when the film keeps them).
+  void resolve(int x0, int y0, int x1, int y1, FilmImages& out) const;
 
  private:
   int width_, height_, channels_;
-  std::vector<float> sums_, weights_;
+  // In fresh pages (see page_buffer.h): a film is written once and is tens of megabytes.
+  PageBuffer<float> sums_, weights_;
 };
 
 // Linear RGB to sRGB-encoded values (IEC 61966-2-1), for 8-bit output.

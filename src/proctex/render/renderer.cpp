@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <memory>
 #include <mutex>
 
@@ -68,14 +69,30 @@ void camera_rays(const CameraRays& camera, int x0, int y0, int width, int height
   }
 }
 
+// The film's tiles: kTile-pixel squares in row-major order.
+struct TileGrid {
+  int width, height, columns, rows;
+  TileGrid(int w, int h) : width(w), height(h), columns((w + kTile - 1) / kTile), rows((h + kTile - 1) / kTile) {}
+  std::size_t count() const { return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows); }
+  int x0(std::size_t t) const { return static_cast<int>(t % static_cast<std::size_t>(columns)) * kTile; }
+  int y0(std::size_t t) const { return static_cast<int>(t / static_cast<std::size_t>(columns)) * kTile; }
+};
+
 // Adds finished tile films to the film in tile order, whatever order they finish in, so each
 // pixel's sum is formed in the same order for any thread count; merged buffers are reused.
+// A pixel is final once the last tile whose margin reaches it is merged, and is resolved into
+// the output images then, while other threads still trace.
 class OrderedMerge {
  public:
-  OrderedMerge(Film& film, std::size_t tiles, const Filter& filter, int channels)
-      : film_(film), filter_(filter), channels_(channels), waiting_(tiles) {}
+  OrderedMerge(const TileGrid& grid, const Filter& filter, int channels, Film& film,
+               FilmImages& images)
+      : grid_(grid), filter_(filter), channels_(channels),
+        margin_(static_cast<int>(std::ceil(filter.radius()))), film_(film), images_(images),
+        waiting_(grid.count()) {}
 
-  std::unique_ptr<TileFilm> acquire(int x0, int y0, int x1, int y1) {
+  std::unique_ptr<TileFilm> acquire(std::size_t t) {
+    const int x0 = grid_.x0(t), y0 = grid_.y0(t);
+    const int x1 = std::min(x0 + kTile, grid_.width), y1 = std::min(y0 + kTile, grid_.height);
     std::unique_ptr<TileFilm> tile;
     {
       std::lock_guard lock(mutex_);
@@ -94,15 +111,31 @@ class OrderedMerge {
     waiting_[index] = std::move(tile);
     while (next_ < waiting_.size() && waiting_[next_]) {
       film_.merge(*waiting_[next_]);
+      resolve_final(next_);
       free_.push_back(std::move(waiting_[next_]));
       ++next_;
     }
   }
 
  private:
-  Film& film_;
+  // Pixel x's last tile column is min((x + margin) / kTile, columns - 1); the pixels whose last
+  // tile is t are a kTile square shifted by the margin, reaching the image's edge in the last
+  // row and column.
+  void resolve_final(std::size_t t) {
+    const int column = static_cast<int>(t % static_cast<std::size_t>(grid_.columns));
+    const int row = static_cast<int>(t / static_cast<std::size_t>(grid_.columns));
+    const int x0 = std::max(0, column * kTile - margin_);
+    const int y0 = std::max(0, row * kTile - margin_);
+    const int x1 = column == grid_.columns - 1 ? grid_.width : std::min(grid_.width, (column + 1) * kTile - margin_);
+    const int y1 = row == grid_.rows - 1 ? grid_.height : std::min(grid_.height, (row + 1) * kTile - margin_);
+    if (x0 < x1 && y0 < y1) film_.resolve(x0, y0, x1, y1, images_);
+  }
+
+  const TileGrid& grid_;
   const Filter& filter_;
-  int channels_;
+  int channels_, margin_;
+  Film& film_;
+  FilmImages& images_;
   std::mutex mutex_;
   std::vector<std::unique_ptr<TileFilm>> waiting_, free_;
   std::size_t next_ = 0;
@@ -112,17 +145,22 @@ class OrderedMerge {
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const Settings& settings = scene.settings;
+  // The output images are zero-filled while the scene is prepared: on machines with slow page
+  // faults, filling them took as long as preparing the scene.
+  std::future<FilmImages> allocated = std::async(std::launch::async, [&] {
+    return FilmImages::allocate(settings.width, settings.height, options.aovs);
+  });
   const detail::PreparedScene prepared = detail::prepare(scene);
   const detail::EmbreeScene embree(prepared);
-  const Settings& settings = scene.settings;
   const CameraRays camera(scene.camera, settings.width, settings.height);
   const Filter filter(settings.filter);
   const int channels = options.aovs ? kFilmChannels : kColorChannels;
-  const int tiles_x = (settings.width + kTile - 1) / kTile;
-  const int tiles_y = (settings.height + kTile - 1) / kTile;
-  const std::size_t tiles = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+  const TileGrid grid(settings.width, settings.height);
+  const std::size_t tiles = grid.count();
   Film film(settings.width, settings.height, channels);
-  OrderedMerge merge(film, tiles, filter, channels);
+  FilmImages images = allocated.get();
+  OrderedMerge merge(grid, filter, channels, film, images);
   std::atomic<double> rays{0.0};
   std::atomic<int> done{0};
   std::atomic<std::size_t> next_tile{0};
@@ -151,11 +189,10 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     thread_local std::vector<Sample> samples;
     thread_local detail::Generation ping, pong;
     for (std::size_t t = next_tile++; t < tiles; t = next_tile++) {
-      const int x0 = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * kTile;
-      const int y0 = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * kTile;
+      const int x0 = grid.x0(t), y0 = grid.y0(t);
       const int x1 = std::min(x0 + kTile, settings.width);
       const int y1 = std::min(y0 + kTile, settings.height);
-      std::unique_ptr<TileFilm> tile = merge.acquire(x0, y0, x1, y1);
+      std::unique_ptr<TileFilm> tile = merge.acquire(t);
       detail::ShadeStats stats;
       for (int by = y0; by < y1; by += kBlock) {
         for (int bx = x0; bx < x1; bx += kBlock) {
@@ -186,12 +223,10 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   });
 
   RenderResult result;
-  result.color = film.channels(0, 3);
-  if (options.aovs) {
-    result.normal = film.channels(3, 3);
-    result.depth = film.channels(6, 1);
-    result.albedo = film.channels(7, 3);
-  }
+  result.color = std::move(images.color);
+  result.normal = std::move(images.normal);
+  result.depth = std::move(images.depth);
+  result.albedo = std::move(images.albedo);
   result.rays = rays.load();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -84,15 +84,46 @@ TEST(Renderer, GlassLetsTheLightThrough) {
 }
 
 TEST(Renderer, SameBitsForAnyThreadCount) {
+  // Several 32-pixel tiles, with a filter whose margin reaches into the neighbouring tiles.
   Scene scene = sphere_on_plane(48);
+  scene.settings.width = 100;
+  scene.settings.height = 70;
   scene.settings.spp = 2;
-  RenderOptions one, two;
+  scene.settings.filter = Settings::Filter::Mitchell;
+  RenderOptions one, two, three;
   one.threads = 1;
   two.threads = 2;
-  one.aovs = two.aovs = true;
-  const RenderResult a = render(scene, one), b = render(scene, two);
+  three.threads = 3;
+  one.aovs = two.aovs = three.aovs = true;
+  const RenderResult a = render(scene, one), b = render(scene, two), c = render(scene, three);
   EXPECT_EQ(a.color.pixels, b.color.pixels);
   EXPECT_EQ(a.depth.pixels, b.depth.pixels);
+  EXPECT_EQ(a.color.pixels, c.color.pixels);
+  EXPECT_EQ(a.normal.pixels, c.normal.pixels);
+}
+
+TEST(Renderer, EveryPixelIsResolved) {
+  // Sizes that are not whole tiles: each pixel, edges included, must see its samples.
+  for (const auto filter :
+       {Settings::Filter::Box, Settings::Filter::Gaussian, Settings::Filter::Mitchell}) {
+    Scene scene;
+    scene.settings.width = 75;
+    scene.settings.height = 41;
+    scene.settings.filter = filter;
+    scene.background.color = vec3(0.25f, 0.5f, 0.75f);
+    RenderOptions options;
+    options.aovs = true;
+    const RenderResult r = render(scene, options);
+    ASSERT_EQ(r.color.width, 75);
+    ASSERT_EQ(r.color.height, 41);
+    int wrong = 0;
+    for (int y = 0; y < 41; ++y)
+      for (int x = 0; x < 75; ++x)
+        for (int ch = 0; ch < 3; ++ch)
+          wrong += std::abs(r.color.at(x, y, ch) - 0.25f * static_cast<float>(ch + 1)) > 1e-5f;
+    EXPECT_EQ(wrong, 0) << "filter " << static_cast<int>(filter);
+    EXPECT_EQ(r.depth.pixel_count(), 75u * 41u);
+  }
 }
 
 TEST(Renderer, TextureColourReachesTheFilm) {

@@ -68,6 +68,13 @@ struct Affine {
     return r;
   }
 
+  bool is_identity() const {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (m[i][j] != (i == j ? 1.0f : 0.0f)) return false;
+    return t[0] == 0.0f && t[1] == 0.0f && t[2] == 0.0f;
+  }
+
   float determinant() const {
     return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +

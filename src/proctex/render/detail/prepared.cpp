@@ -50,6 +50,7 @@ PreparedScene prepare(const Scene& scene) {
       throw UserError(owner + ": the transform is singular (a scale of 0?)");
     p.to_world = object.transform;
     p.to_object = object.transform.inverse();
+    p.identity = object.transform.is_identity();
     switch (object.shape.kind) {
       case Shape::Kind::Lathe:
         p.triangles = true;

@@ -31,6 +31,7 @@ struct PreparedTexture {
 struct PreparedObject {
   const Object* source = nullptr;
   Affine to_world, to_object;
+  bool identity = false;              // to_world is the identity: no transforms per hit
   bool triangles = false;             // tessellated (lathe, vase, mesh): `mesh` holds them
   mesh::TriangleMesh mesh;            // object space (deformed, when the object has a deformation)
   std::vector<Vec3f> rest;            // deformed objects: each vertex before the deformation

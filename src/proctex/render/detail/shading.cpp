@@ -15,9 +15,31 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 Vec3f ray_origin(const RTCRayHit& r) { return vec3(r.ray.org_x, r.ray.org_y, r.ray.org_z); }
 Vec3f ray_direction(const RTCRayHit& r) { return vec3(r.ray.dir_x, r.ray.dir_y, r.ray.dir_z); }
 
+// A per-thread list that keeps its elements from call to call: push() hands out the next one
+// without clearing it (the caller writes every field), where emplace_back would zero it first.
+template <class T>
+class Scratch {
+ public:
+  T& push() {
+    if (count_ == items_.size()) items_.resize(std::max<std::size_t>(64, 2 * count_));
+    return items_[count_++];
+  }
+  void clear() { count_ = 0; }
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  T* data() { return items_.data(); }
+  T& operator[](std::size_t i) { return items_[i]; }
+  const T* begin() const { return items_.data(); }
+  const T* end() const { return items_.data() + count_; }
+
+ private:
+  std::vector<T> items_;
+  std::size_t count_ = 0;
+};
+
 // The surface facts of one hit, in world space, after its texture ran.
 struct Surface {
-  int lane = -1;
+  int lane;
   Vec3f position, shading_normal, geometric_normal, view, albedo;
   float diffuse, specular, exponent, reflectivity, transmission, ior;
   bool entering = true;
@@ -68,6 +90,7 @@ void bump_from_height(ShadingInputs& in, const float* height, float* normal[3], 
 // inverse transpose of the object's transform), which the object keeps, so nothing is inverted
 // per hit.
 Vec3f world_normal(const PreparedObject& o, const Vec3f& n) {
+  if (o.identity) return normalize(n);
   const auto& m = o.to_object.m;
   return normalize(vec3(m[0][0] * n[0] + m[1][0] * n[1] + m[2][0] * n[2],
                         m[0][1] * n[0] + m[1][1] * n[1] + m[2][1] * n[2],
@@ -76,20 +99,18 @@ Vec3f world_normal(const PreparedObject& o, const Vec3f& n) {
 
 ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
   ObjectHit h;
-  const Vec3f origin = o.to_object.point(ray_origin(r));
-  const Vec3f dir = o.to_object.vector(ray_direction(r));
+  const Vec3f origin = o.identity ? ray_origin(r) : o.to_object.point(ray_origin(r));
+  const Vec3f dir = o.identity ? ray_direction(r) : o.to_object.vector(ray_direction(r));
   if (!o.triangles) {
     h.p = origin + dir * r.ray.tfar;
     h.n = normalize(vec3(r.hit.Ng_x, r.hit.Ng_y, r.hit.Ng_z));
     h.uv = Vec2f{{r.hit.u, r.hit.v}};
     return h;
   }
-  const auto& tri = o.mesh.triangles[r.hit.primID];
   if (o.projected_torus) {
-    // The nearest point of the true torus: out from the tube's centre circle.
-    const float b1 = r.hit.u, b2 = r.hit.v, b0 = 1.0f - b1 - b2;
-    const auto& pos = o.mesh.positions;
-    const Vec3f q = pos[tri[0]] * b0 + pos[tri[1]] * b1 + pos[tri[2]] * b2;
+    // The nearest point of the true torus: out from the tube's centre circle. The mesh point is
+    // taken along the ray, not from the triangle's vertices: fetching those missed the cache.
+    const Vec3f q = origin + dir * r.ray.tfar;
     const Shape& shape = o.source->shape;
     const Vec3f ring_dir = normalize(vec3(q[0], 0.0f, q[2]));
     const Vec3f ring = ring_dir * shape.radius;
@@ -105,6 +126,7 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
     }
     return h;
   }
+  const auto& tri = o.mesh.triangles[r.hit.primID];
   const float b1 = r.hit.u, b2 = r.hit.v, b0 = 1.0f - b1 - b2;
   const auto& pos = o.mesh.positions;
   // A deformed object is textured at its undeformed (rest) point, so the texture sticks.
@@ -231,7 +253,7 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
   // Hits, one batch per object. With quads, a quad joins the batch of every object one of its
   // lanes hit; its other lanes are placed on that object's tangent plane, so that derivatives
   // stay meaningful, and their results are dropped.
-  thread_local std::vector<Surface> surfaces;
+  thread_local Scratch<Surface> surfaces;
   surfaces.clear();
   const std::size_t group = gen.quads ? 4 : 1;
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
@@ -273,7 +295,8 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
     }
     for (std::size_t s = 0; s < m; ++s) {
       const RTCRayHit& r = gen.rays[static_cast<std::size_t>(lanes[s])];
-      const Vec3f i_dir = normalize(object.to_object.vector(ray_direction(r)));
+      const Vec3f i_dir = normalize(object.identity ? ray_direction(r)
+                                                    : object.to_object.vector(ray_direction(r)));
       for (int c = 0; c < 3; ++c) {
         in.at(c)[s] = hits[s].p[c];
         in.at(3 + c)[s] = hits[s].n[c];
@@ -325,26 +348,32 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       if (!active[s]) continue;
       const int lane = lanes[s];
       const RTCRayHit& r = gen.rays[static_cast<std::size_t>(lane)];
-      Surface& f = surfaces.emplace_back();  // in place, as the shadow rays below
-      f.lane = lane;
+      // Worked out in locals and stored once: reading a field back right after storing it
+      // stalled on store forwarding (a tenth of the shading time).
       const Vec3f dir = ray_direction(r);
-      f.position = ray_origin(r) + dir * r.ray.tfar;
-      f.view = normalize(dir) * -1.0f;
+      const Vec3f view = normalize(dir) * -1.0f;
       Vec3f bumped = vec3(out_plane(4)[s], out_plane(5)[s], out_plane(6)[s]);
       if (!(dot(bumped, bumped) > 0.0f)) bumped = hits[s].n;
-      f.shading_normal = world_normal(object, bumped);
-      f.geometric_normal = world_normal(object, hits[s].n);
+      Vec3f shading_normal = world_normal(object, bumped);
+      Vec3f geometric_normal = object.identity ? hits[s].n : world_normal(object, hits[s].n);
       if (object.triangles) {
         // The facet's own normal (for offsetting rays off the surface), on the side of the
         // shading normal whatever the file's winding.
         const Vec3f facet = normalize(vec3(r.hit.Ng_x, r.hit.Ng_y, r.hit.Ng_z));
-        f.geometric_normal = dot(facet, f.geometric_normal) < 0.0f ? facet * -1.0f : facet;
+        geometric_normal = dot(facet, geometric_normal) < 0.0f ? facet * -1.0f : facet;
       }
-      f.entering = dot(f.geometric_normal, f.view) >= 0.0f;
-      if (!f.entering) {
-        f.geometric_normal = f.geometric_normal * -1.0f;
-        f.shading_normal = f.shading_normal * -1.0f;
+      const bool entering = dot(geometric_normal, view) >= 0.0f;
+      if (!entering) {
+        geometric_normal = geometric_normal * -1.0f;
+        shading_normal = shading_normal * -1.0f;
       }
+      Surface& f = surfaces.push();  // in place, as the shadow rays below
+      f.lane = lane;
+      f.position = ray_origin(r) + dir * r.ray.tfar;
+      f.view = view;
+      f.shading_normal = shading_normal;
+      f.geometric_normal = geometric_normal;
+      f.entering = entering;
       f.albedo = vec3(out_plane(0)[s], out_plane(1)[s], out_plane(2)[s]);
       auto channel = [&](int j, float fallback) {
         return tex.has_output[j] ? out_plane(7 + j)[s] : fallback;
@@ -361,14 +390,14 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
 
   // Lights, with one stream of shadow rays for the whole generation.
   const float eps = 1e-3f;
-  thread_local std::vector<RTCRay> shadows;
+  thread_local Scratch<RTCRay> shadows;
   // Each lit (surface, light) pair, and its shadow ray, or kUntested for a light without shadows.
   struct LightPath {
     std::size_t surface, light, shadow;
     Vec3f to_light;
   };
   constexpr std::size_t kUntested = ~std::size_t{0};
-  thread_local std::vector<LightPath> shadow_of;
+  thread_local Scratch<LightPath> shadow_of;
   shadows.clear();
   shadow_of.clear();
   for (std::size_t si = 0; si < surfaces.size(); ++si) {
@@ -385,13 +414,14 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
         to_light = normalize(light.direction) * -1.0f;
       }
       if (dot(f.shading_normal, to_light) <= 0.0f) continue;
-      if (!light.shadows) {
-        shadow_of.push_back({si, li, kUntested, to_light});
-        continue;
-      }
-      shadow_of.push_back({si, li, shadows.size(), to_light});
+      LightPath& path = shadow_of.push();
+      path.surface = si;
+      path.light = li;
+      path.to_light = to_light;
+      path.shadow = light.shadows ? shadows.size() : kUntested;
+      if (!light.shadows) continue;
       // Written in place: a ray built on the stack and copied in stalled on store forwarding.
-      RTCRay& s = shadows.emplace_back();
+      RTCRay& s = shadows.push();
       const Vec3f o = f.position + f.geometric_normal * eps;
       s.org_x = o[0];
       s.org_y = o[1];

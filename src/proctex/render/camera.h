@@ -25,6 +25,30 @@ class CameraRays {
     const float sy = (1.0f - 2.0f * y / static_cast<float>(height_)) * tan_half_;
     return forward_ + right_ * sx + up_ * sy;
   }
+  // False when no ray through film positions [x0, x1] x [y0, y1] can reach the box
+  // [lower, upper]: when the box lies wholly outside one side of that pyramid of rays. True
+  // may still be a miss (a box beside a corner of the pyramid).
+  bool may_reach(float x0, float y0, float x1, float y1, const Vec3f& lower,
+                 const Vec3f& upper) const {
+    if (!(lower[0] <= upper[0] && lower[1] <= upper[1] && lower[2] <= upper[2])) return false;
+    const Vec3f corner[4] = {direction(x0, y0), direction(x1, y0), direction(x1, y1),
+                             direction(x0, y1)};
+    const Vec3f centre = direction(0.5f * (x0 + x1), 0.5f * (y0 + y1));
+    // The pyramid's four sides, then the plane through the eye facing forward (the sides
+    // alone also pass the mirrored pyramid behind the eye).
+    for (int side = 0; side < 5; ++side) {
+      Vec3f n = side < 4 ? cross(corner[side], corner[(side + 1) % 4]) : centre;
+      if (dot(n, centre) < 0.0f) n = n * -1.0f;  // pointing into the pyramid
+      bool all_outside = true;
+      for (int k = 0; k < 8 && all_outside; ++k) {
+        const Vec3f p = vec3(k & 1 ? upper[0] : lower[0], k & 2 ? upper[1] : lower[1],
+                             k & 4 ? upper[2] : lower[2]);
+        all_outside = dot(n, p - origin_) < 0.0f;
+      }
+      if (all_outside) return false;
+    }
+    return true;
+  }
 
  private:
   Vec3f origin_, forward_, right_, up_;

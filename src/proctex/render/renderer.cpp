@@ -177,6 +177,21 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     pool.pop_back();
     return shaders;
   };
+  // Blocks whose pyramid of camera rays misses the scene's bounds skip tracing (where the
+  // background is a plain colour; a sky texture still needs its directions).
+  const detail::SceneBounds bounds = embree.bounds();
+  const bool plain_background = !prepared.sky.texture;
+  const Vec3f background = scene.background.color;
+  auto trace_block = [&](detail::Generation& first, detail::Generation& spare,
+                         std::vector<Sample>& samples, detail::Shaders& shaders,
+                         detail::ShadeStats& stats) {
+    detail::Generation* gen = &first;
+    detail::Generation* next = &spare;
+    while (gen->size() > 0) {
+      detail::shade(prepared, embree.handle(), shaders, *gen, *next, samples, stats);
+      std::swap(gen, next);
+    }
+  };
   // One worker per thread, each taking the next tile in order: tiles then finish nearly in
   // order, and few wait to be merged.
   const int workers = options.threads > 0 ? options.threads : hardware_threads();
@@ -198,11 +213,17 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         for (int bx = x0; bx < x1; bx += kBlock) {
           camera_rays(camera, bx, by, settings.width, settings.height, settings.spp, ping,
                       samples);
-          detail::Generation* gen = &ping;
-          detail::Generation* next = &pong;
-          while (gen->size() > 0) {
-            detail::shade(prepared, embree.handle(), shaders, *gen, *next, samples, stats);
-            std::swap(gen, next);
+          if (plain_background &&
+              !camera.may_reach(static_cast<float>(bx), static_cast<float>(by),
+                                static_cast<float>(bx + kBlock), static_cast<float>(by + kBlock),
+                                bounds.lower, bounds.upper)) {
+            // Every ray of the block misses the scene: it sees the background, as shade()
+            // would find after asking Embree. They count as traced.
+            stats.rays += static_cast<double>(samples.size());
+            for (Sample& s : samples)
+              for (int c = 0; c < 3; ++c) s.value[c] += background[c];
+          } else {
+            trace_block(ping, pong, samples, shaders, stats);
           }
           for (const Sample& s : samples)
             if (s.on_film) tile->add(s);

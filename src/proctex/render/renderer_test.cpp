@@ -237,3 +237,29 @@ TEST(Renderer, FiltersIntegrateToAPositiveWeight) {
 
 }  // namespace
 }  // namespace proctex::render
+
+namespace proctex::render {
+namespace {
+
+TEST(CameraRays, MayReachOnlyBoxesInsideTheBlocksPyramid) {
+  Camera c;
+  c.position = vec3(0.0f, 0.0f, -5.0f);
+  c.look_at = vec3(0.0f, 0.0f, 0.0f);
+  const CameraRays camera(c, 64, 64);
+  const Vec3f lower = vec3(-0.5f, -0.5f, -0.5f), upper = vec3(0.5f, 0.5f, 0.5f);
+  EXPECT_TRUE(camera.may_reach(28, 28, 36, 36, lower, upper));  // the centre block
+  EXPECT_FALSE(camera.may_reach(0, 0, 8, 8, lower, upper));     // a corner block
+  // The box just inside a block's edge still counts.
+  const Vec3f d = camera.direction(8.0f, 32.0f);
+  const Vec3f edge = c.position + d * (5.0f / d[2]);
+  EXPECT_TRUE(camera.may_reach(0, 28, 8, 36, edge - vec3(0.01f, 0.01f, 0.01f),
+                               edge + vec3(0.01f, 0.01f, 0.01f)));
+  EXPECT_FALSE(camera.may_reach(0, 28, 8, 36, edge + vec3(0.02f, -0.01f, -0.01f),
+                                edge + vec3(0.04f, 0.01f, 0.01f)));
+  // Behind the camera, and an empty box: never.
+  EXPECT_FALSE(camera.may_reach(28, 28, 36, 36, lower - vec3(0, 0, 10), upper - vec3(0, 0, 10)));
+  EXPECT_FALSE(camera.may_reach(28, 28, 36, 36, upper, lower));
+}
+
+}  // namespace
+}  // namespace proctex::render

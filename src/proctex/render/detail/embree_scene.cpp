@@ -129,6 +129,16 @@ EmbreeScene::EmbreeScene(const PreparedScene& prepared) {
   rtcCommitScene(scene_);
 }
 
+SceneBounds EmbreeScene::bounds() const {
+  RTCBounds b;
+  rtcGetSceneBounds(scene_, &b);
+  // Widened a little, so that rays grazing the box are never culled by rounding.
+  const Vec3f lower = vec3(b.lower_x, b.lower_y, b.lower_z);
+  const Vec3f upper = vec3(b.upper_x, b.upper_y, b.upper_z);
+  const Vec3f margin = (upper - lower) * 1e-3f + vec3(1e-4f, 1e-4f, 1e-4f);
+  return {lower - margin, upper + margin};
+}
+
 EmbreeScene::~EmbreeScene() {
   if (scene_) rtcReleaseScene(scene_);
   if (device_) rtcReleaseDevice(device_);

@@ -9,6 +9,11 @@
 
 namespace proctex::render::detail {
 
+// An axis-aligned box around every object, in world space; empty (lower > upper) for no objects.
+struct SceneBounds {
+  Vec3f lower, upper;
+};
+
 class EmbreeScene {
  public:
   explicit EmbreeScene(const PreparedScene& scene);
@@ -17,6 +22,7 @@ class EmbreeScene {
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   RTCScene handle() const { return scene_; }
+  SceneBounds bounds() const;
 
  private:
   RTCDevice device_ = nullptr;

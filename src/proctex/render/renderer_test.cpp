@@ -10,6 +10,8 @@
 #include "proctex/render/detail/optics.h"
 #include "proctex/render/film.h"
 #include "proctex/render/renderer.h"
+#include "proctex/render/scene_file.h"
+#include "proctex/base/error.h"
 
 namespace proctex::render {
 namespace {
@@ -124,6 +126,45 @@ TEST(Renderer, EveryPixelIsResolved) {
     EXPECT_EQ(wrong, 0) << "filter " << static_cast<int>(filter);
     EXPECT_EQ(r.depth.pixel_count(), 75u * 41u);
   }
+}
+
+// What render() says of a scene file whose parameters or mesh are wrong: the scene file's line
+// and key, then what is wrong.
+std::string render_error(const std::string& scene_text) {
+  const auto dir = std::filesystem::temp_directory_path() / "proctex_renderer_errors";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tinted.ptl") << "uniform float Gain = 1.0;\n"
+                                       "void main() { gl_FragColor = vec4(Gain); }\n";
+  std::ofstream(dir / "broken.obj") << "v 0 0 0\nv 1 0 0\nf 1 2 9\n";
+  std::ofstream(dir / "scene.toml") << scene_text;
+  try {
+    const Scene scene = load_scene(dir / "scene.toml");
+    render(scene);
+  } catch (const UserError& e) {
+    const std::string message = e.what();
+    const std::string prefix = (dir / "scene.toml").string();
+    return message.rfind(prefix, 0) == 0 ? "scene.toml" + message.substr(prefix.size()) : message;
+  }
+  return "";
+}
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+  return text.rfind(prefix, 0) == 0;
+}
+
+TEST(Renderer, SceneErrorsNameTheLineAndKey) {
+  const std::string object = "[[objects]]\nshape = \"sphere\"\ntexture = \"tinted.ptl\"\n";
+  const std::string unknown = render_error(object + "[objects.parameters]\nGain = 2\nGian = 3\n");
+  EXPECT_TRUE(starts_with(unknown, "scene.toml:6:1: objects[0].parameters.Gian: the texture has "
+                                   "no uniform 'Gian'; its uniforms are Gain"))
+      << unknown;
+  const std::string size = render_error(object + "[objects.parameters]\nGain = [1, 2]\n");
+  EXPECT_TRUE(starts_with(size, "scene.toml:5:1: objects[0].parameters.Gain: 'Gain' is a float "
+                                "with 1 component(s), got 2"))
+      << size;
+  const std::string mesh = render_error("[[objects]]\nshape = \"mesh\"\nfile = \"broken.obj\"\n");
+  EXPECT_TRUE(starts_with(mesh, "scene.toml:3:8: objects[0].file: ")) << mesh;
+  EXPECT_NE(mesh.find("vertex index out of range"), std::string::npos) << mesh;
 }
 
 TEST(Renderer, TextureColourReachesTheFilm) {

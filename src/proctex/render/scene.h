@@ -37,6 +37,7 @@ struct Shape {
   float plane_size = 0.0f;      // plane y = 0: half the side of the square; 0 = unbounded
   std::vector<Vec2f> profile;   // lathe: (radius, y) points, bottom to top, revolved about y
   std::string mesh_path;        // mesh: a file Assimp reads (OBJ, PLY, OFF, STL, glTF)
+  std::string mesh_origin;      // where mesh_path was written, "FILE:LINE:COL: KEY", or empty
   bool fit_mesh = false;        // mesh: centre it on the origin, largest extent 2
 };
 
@@ -65,6 +66,9 @@ struct Object {
   Affine transform;                    // object to world
   std::string texture;                 // path of a PTL texture; empty: the material's colour
   std::vector<std::string> parameters; // "NAME=VALUE" settings for the texture's uniforms
+  // Where each setting was written, "FILE:LINE:COL: KEY", for error messages; empty, or an
+  // empty entry, for settings from the command line (named as --set) or from code.
+  std::vector<std::string> parameter_origins;
   Deformation deformation;
   Material material;
 };

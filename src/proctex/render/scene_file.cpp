@@ -170,11 +170,14 @@ class SceneReader {
   SceneReader(std::string file_name, fs::path directory)
       : file_name_(std::move(file_name)), directory_(std::move(directory)) {}
 
+  // "FILE:LINE:COL: KEY", as errors begin.
+  std::string origin(const toml::source_position& where, std::string_view key) const {
+    return file_name_ + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+           ": " + std::string(key);
+  }
   [[noreturn]] void fail(const toml::source_position& where, std::string_view key,
                          std::string_view what) const {
-    throw UserError(file_name_ + ":" + std::to_string(where.line) + ":" +
-                    std::to_string(where.column) + ": " + std::string(key) + ": " +
-                    std::string(what));
+    throw UserError(origin(where, key) + ": " + std::string(what));
   }
   [[noreturn]] void fail(const toml::node& node, std::string_view key,
                          std::string_view what) const {
@@ -451,8 +454,7 @@ class SceneReader {
       if (object.texture.empty())
         fail(key_of(table, "parameters").source().begin, prefix + ".parameters",
              "set the uniforms of a texture, but the object has no texture");
-      object.parameters =
-          read_parameters(read_table(*node, prefix + ".parameters"), prefix + ".parameters");
+      read_parameters(read_table(*node, prefix + ".parameters"), prefix + ".parameters", object);
     }
     if (const toml::node* node = table.get("material"))
       object.material =
@@ -487,8 +489,10 @@ class SceneReader {
     read_optional(table, prefix, "size", shape.plane_size, kNonNegative);
     if (const toml::node* node = table.get("profile"))
       shape.profile = read_profile(*node, prefix + ".profile");
-    if (const toml::node* node = table.get("file"))
+    if (const toml::node* node = table.get("file")) {
       shape.mesh_path = read_file(*node, prefix + ".file");
+      shape.mesh_origin = origin(node->source().begin, prefix + ".file");
+    }
     if (info.name == "lathe" && !table.contains("profile"))
       fail(table.source().begin, prefix + ".profile",
            "missing: a lathe needs profile = [[r, y], ...] (shape = \"vase\" is the built-in one)");
@@ -548,10 +552,14 @@ class SceneReader {
     return translate * rotate * scale;
   }
 
-  // "NAME=VALUE" settings in file order, VALUE as `--set` takes it: "0.3" or "1,0.3,0.2".
-  std::vector<std::string> read_parameters(const toml::table& table,
-                                           const std::string& prefix) const {
-    std::vector<std::pair<toml::source_position, std::string>> settings;
+  // "NAME=VALUE" settings in file order, VALUE as `--set` takes it: "0.3" or "1,0.3,0.2", into
+  // the object's parameters, with where each was written.
+  void read_parameters(const toml::table& table, const std::string& prefix, Object& object) const {
+    struct Setting {
+      toml::source_position where;
+      std::string text, key;
+    };
+    std::vector<Setting> settings;
     for (const auto& [name, value] : table) {
       const std::string key = join_key(prefix, name.str());
       if (!is_identifier(name.str()))
@@ -574,13 +582,14 @@ class SceneReader {
         fail(value, key,
              "expected a number or an array of numbers, got " + std::string(type_name(value)));
       }
-      settings.emplace_back(name.source().begin, std::move(text));
+      settings.push_back({name.source().begin, std::move(text), key});
     }
     std::sort(settings.begin(), settings.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<std::string> texts;
-    for (auto& setting : settings) texts.push_back(std::move(setting.second));
-    return texts;
+              [](const Setting& a, const Setting& b) { return a.where < b.where; });
+    for (Setting& setting : settings) {
+      object.parameters.push_back(std::move(setting.text));
+      object.parameter_origins.push_back(origin(setting.where, setting.key));
+    }
   }
 
   Material read_material(const toml::table& table, const std::string& prefix) const {

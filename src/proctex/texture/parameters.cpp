@@ -39,7 +39,7 @@ const ir::Parameter* find_parameter(const ir::Program& program, std::string_view
   return nullptr;
 }
 
-std::vector<double> parse_components(const std::string& setting, std::string_view text) {
+std::vector<double> parse_components(std::string_view text) {
   std::vector<double> values;
   std::size_t start = 0;
   for (;;) {
@@ -49,8 +49,7 @@ std::vector<double> parse_components(const std::string& setting, std::string_vie
     double value = 0.0;
     const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
     if (item.empty() || error != std::errc() || end != item.data() + item.size())
-      throw UserError("--set " + setting + ": '" + std::string(item) +
-                      "' is not a number (write VALUE or V1,V2,...)");
+      throw UserError("'" + std::string(item) + "' is not a number (write VALUE or V1,V2,...)");
     values.push_back(value);
     if (comma == std::string_view::npos) return values;
     start = comma + 1;
@@ -59,26 +58,32 @@ std::vector<double> parse_components(const std::string& setting, std::string_vie
 
 }  // namespace
 
-void apply_settings(vm::ParameterValues& values, const std::vector<std::string>& settings) {
+void apply_setting(vm::ParameterValues& values, const std::string& setting) {
   const ir::Program& program = values.executable().program();
+  const std::size_t equals = setting.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw UserError("expected NAME=VALUE; the uniforms are " + describe_uniforms(program));
+  const std::string name = setting.substr(0, equals);
+  const ir::Parameter* parameter = find_parameter(program, name);
+  if (!parameter)
+    throw UserError("the texture has no uniform '" + name + "'; its uniforms are " +
+                    describe_uniforms(program));
+  const std::vector<double> components = parse_components(std::string_view(setting).substr(equals + 1));
+  if (components.size() != parameter->regs.size())
+    throw UserError("'" + name + "' is a " + parameter->type + " with " +
+                    std::to_string(parameter->regs.size()) + " component(s), got " +
+                    std::to_string(components.size()) + "; the uniforms are " +
+                    describe_uniforms(program));
+  values.set(name, components);
+}
+
+void apply_settings(vm::ParameterValues& values, const std::vector<std::string>& settings) {
   for (const std::string& setting : settings) {
-    const std::size_t equals = setting.find('=');
-    if (equals == std::string::npos || equals == 0)
-      throw UserError("--set '" + setting + "': expected NAME=VALUE; the uniforms are " +
-                      describe_uniforms(program));
-    const std::string name = setting.substr(0, equals);
-    const ir::Parameter* parameter = find_parameter(program, name);
-    if (!parameter)
-      throw UserError("--set " + setting + ": the texture has no uniform '" + name +
-                      "'; its uniforms are " + describe_uniforms(program));
-    const std::vector<double> components =
-        parse_components(setting, std::string_view(setting).substr(equals + 1));
-    if (components.size() != parameter->regs.size())
-      throw UserError("--set " + setting + ": '" + name + "' is a " + parameter->type + " with " +
-                      std::to_string(parameter->regs.size()) + " component(s), got " +
-                      std::to_string(components.size()) + "; the uniforms are " +
-                      describe_uniforms(program));
-    values.set(name, components);
+    try {
+      apply_setting(values, setting);
+    } catch (const UserError& e) {
+      throw UserError("--set " + setting + ": " + e.what());
+    }
   }
 }
 

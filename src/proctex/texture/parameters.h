@@ -8,8 +8,13 @@
 
 namespace proctex::texture {
 
-// Applies each "NAME=VALUE" setting in order. Throws UserError for a malformed setting, an
-// unknown name or a wrong number of components; the message lists the program's uniforms.
+// Applies one "NAME=VALUE" setting. Throws UserError saying what is wrong with it (a malformed
+// setting, an unknown name, a wrong number of components, listing the program's uniforms),
+// without naming the setting: the caller says where it came from.
+void apply_setting(vm::ParameterValues& values, const std::string& setting);
+
+// Applies each "NAME=VALUE" setting in order, as `--set` does: a UserError from apply_setting
+// is rethrown with "--set SETTING: " in front.
 void apply_settings(vm::ParameterValues& values, const std::vector<std::string>& settings);
 
 // "BrickColor (vec3, default 1,0.3,0.2), BrickSize (vec2, default 0.3,0.15)"; "none" if empty.

@@ -11,8 +11,9 @@
 namespace proctex::render::detail {
 namespace {
 
+// `origins`, where given, says where each setting was written (see Object::parameter_origins).
 PreparedTexture prepare_texture(const std::string& path, const std::vector<std::string>& settings,
-                                const std::string& owner) {
+                                const std::vector<std::string>& origins, const std::string& owner) {
   PreparedTexture out;
   if (path.empty()) return out;
   texture::CompileResult compiled = texture::Texture::load(path);
@@ -20,10 +21,13 @@ PreparedTexture prepare_texture(const std::string& path, const std::vector<std::
     throw UserError(owner + ": the texture does not compile:\n" + compiled.formatted());
   out.texture = compiled.texture;
   out.parameters.emplace(out.texture->executable());
-  try {
-    texture::apply_settings(*out.parameters, settings);
-  } catch (const UserError& e) {
-    throw UserError(owner + ": " + e.what());
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    try {
+      texture::apply_setting(*out.parameters, settings[i]);
+    } catch (const UserError& e) {
+      if (i < origins.size() && !origins[i].empty()) throw UserError(origins[i] + ": " + e.what());
+      throw UserError(owner + ": --set " + settings[i] + ": " + e.what());
+    }
   }
   for (const ir::Output& o : out.texture->program().outputs) {
     if (o.role == ir::OutputRole::Normal) out.has_normal = true;
@@ -59,7 +63,12 @@ PreparedScene prepare(const Scene& scene) {
         break;
       case Shape::Kind::Mesh: {
         p.triangles = true;
-        p.mesh = mesh::load_mesh(object.shape.mesh_path);
+        try {
+          p.mesh = mesh::load_mesh(object.shape.mesh_path);
+        } catch (const UserError& e) {
+          if (object.shape.mesh_origin.empty()) throw;
+          throw UserError(object.shape.mesh_origin + ": " + e.what());
+        }
         if (object.shape.fit_mesh) p.mesh = mesh::normalized_to_unit(p.mesh, 2.0f);
         if (p.mesh.normals.size() != p.mesh.positions.size())
           p.mesh.normals = mesh::smooth_normals(p.mesh);
@@ -82,13 +91,13 @@ PreparedScene prepare(const Scene& scene) {
       for (Vec3f& v : p.mesh.positions) v = deform(object.deformation, v);
       p.mesh.normals = mesh::smooth_normals(p.mesh);
     }
-    p.texture = prepare_texture(object.texture, object.parameters, owner);
+    p.texture = prepare_texture(object.texture, object.parameters, object.parameter_origins, owner);
     if (p.texture.texture)
       for (const ir::InputBinding& input : p.texture.texture->program().inputs)
         p.needs_uv = p.needs_uv || input.name == "uv";
     out.objects.push_back(std::move(p));
   }
-  out.sky = prepare_texture(scene.background.texture, {}, "the background");
+  out.sky = prepare_texture(scene.background.texture, {}, {}, "the background");
   return out;
 }
 

@@ -36,7 +36,7 @@ const std::vector<InputInfo>& known_inputs() {
   static const std::vector<InputInfo> inputs = {
       {"P", 3, true},  {"N", 3, true}, {"uv", 2, true},
       {"Pref", 3, true}, {"I", 3, true}, {"time", 1, false},
-      {"tile", 2, false}, {"C", 4, true},
+      {"tile", 2, false}, {"C", 4, true}, {"Cd", 4, true},
   };
   return inputs;
 }

@@ -69,7 +69,7 @@ TEST(Checker, Assignments) {
 
 TEST(Checker, Inputs) {
   EXPECT_EQ(diagnostics("varying vec3 Q;\nvoid main() { gl_FragColor = vec4(Q, 1.0); }"),
-            Strings{"1:14: unknown input 'Q'; the known inputs are P, N, uv, Pref, I, time, tile, C, MCposition"});
+            Strings{"1:14: unknown input 'Q'; the known inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition"});
   EXPECT_EQ(diagnostics("in vec2 P;\nvoid main() { gl_FragColor = vec4(P, 0.0, 1.0); }"),
             Strings{"1:9: input 'P' must be declared as vec3, not vec2"});
   EXPECT_EQ(diagnostics("in vec4 MCposition;\nvoid main() { gl_FragColor = MCposition; }"),

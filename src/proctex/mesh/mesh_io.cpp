@@ -77,6 +77,12 @@ void check_imported_meshes(const aiScene& scene, const fs::path& path) {
       if (mesh.HasTextureCoords(0) && !is_finite(mesh.mTextureCoords[0][v]))
         throw mesh_error(path, "a texture coordinate is not finite: " +
                                    format_vector(mesh.mTextureCoords[0][v], 2));
+      if (mesh.HasVertexColors(0)) {
+        const aiColor4D& c = mesh.mColors[0][v];
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a))
+          throw mesh_error(path, "a vertex colour is not finite: " +
+                                     format_vector(aiVector3D(c.r, c.g, c.b), 3));
+      }
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -119,6 +125,7 @@ struct MergedMesh {
   TriangleMesh mesh;
   std::vector<char> has_normal;
   bool any_uv = false;
+  bool any_color = false;
 };
 
 // Appends the triangles of `source` placed by `object_to_world`, with only the vertices they use.
@@ -131,6 +138,7 @@ void append_instance(MergedMesh& merged, const aiMesh& source, const aiMatrix4x4
   const aiMatrix3x3 normal_matrix = aiMatrix3x3(linear).Inverse().Transpose();
   const bool mirrored = linear.Determinant() < 0;
   const bool has_uv = source.HasTextureCoords(0);
+  const bool has_color = source.HasVertexColors(0);
 
   std::vector<std::uint32_t> output_index(source.mNumVertices, kUnmapped);
   auto output_vertex = [&](unsigned v) {
@@ -157,6 +165,10 @@ void append_instance(MergedMesh& merged, const aiMesh& source, const aiMatrix4x4
     merged.any_uv = merged.any_uv || has_uv;
     const aiVector3D uv = has_uv ? source.mTextureCoords[0][v] : aiVector3D(0, 0, 0);
     out.uv.push_back(Vec2f{{uv.x, uv.y}});
+    // A part without colours, merged with parts that have them, is white: it shows its texture.
+    merged.any_color = merged.any_color || has_color;
+    const aiColor4D color = has_color ? source.mColors[0][v] : aiColor4D(1, 1, 1, 1);
+    out.colors.push_back(Vec4f{{color.r, color.g, color.b, color.a}});
     output_index[v] = static_cast<std::uint32_t>(out.positions.size() - 1);
     return output_index[v];
   };
@@ -211,6 +223,7 @@ TriangleMesh load_mesh(const fs::path& path) {
   TriangleMesh& mesh = merged.mesh;
   if (mesh.triangles.empty()) throw mesh_error(path, "the file has no triangles");
   if (!merged.any_uv) mesh.uv.clear();
+  if (!merged.any_color) mesh.colors.clear();
 
   bool all_normals_from_file = true;
   for (char has : merged.has_normal) all_normals_from_file = all_normals_from_file && has;

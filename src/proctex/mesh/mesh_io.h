@@ -12,7 +12,8 @@ namespace proctex::mesh {
 // vertices are joined and vertices no triangle uses are dropped. Points and lines are ignored.
 //
 // uv is texture coordinate channel 0, in Assimp's convention (v up, as in OBJ: glTF's v is
-// flipped to 1 - v), when any mesh has one; parts without get (0, 0). Normals are the file's when
+// flipped to 1 - v), when any mesh has one; parts without get (0, 0). Vertex colours are colour
+// set 0 (RGBA, 0..1), when any mesh has one; parts without are white. Normals are the file's when
 // it has them; where it has none, or a zero or non-finite one (STL's "facet normal 0 0 0"), the
 // vertex gets smooth_normals' area-weighted normal. A mirroring transform reverses the winding of
 // the triangles so that it stays counter-clockwise seen from the side the normals point to.

@@ -274,6 +274,39 @@ end_header
     EXPECT_EQ(mesh.uv[v], (Vec2f{{mesh.positions[v][0], mesh.positions[v][1]}}));
 }
 
+TEST_F(MeshTest, AsciiPlyWithVertexColours) {
+  // Colours as bytes (0..255) become 0..1; a file without alpha gets alpha 1.
+  const TriangleMesh mesh = load_mesh(write("coloured.ply", R"(ply
+format ascii 1.0
+element vertex 3
+property float x
+property float y
+property float z
+property uchar red
+property uchar green
+property uchar blue
+element face 1
+property list uchar int vertex_indices
+end_header
+0 0 0 255 0 0
+1 0 0 0 255 0
+0 1 0 0 0 51
+3 0 1 2
+)"));
+  ASSERT_EQ(mesh.colors.size(), 3u);
+  const Vec4f expected[3] = {Vec4f{{1, 0, 0, 1}}, Vec4f{{0, 1, 0, 1}}, Vec4f{{0, 0, 0.2f, 1}}};
+  for (std::size_t v = 0; v < 3; ++v) {
+    // Vertices may be reordered; find each by its position.
+    const int which = mesh.positions[v][0] == 1.0f ? 1 : mesh.positions[v][1] == 1.0f ? 2 : 0;
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(mesh.colors[v][c], expected[which][c], 1e-6f) << v;
+  }
+}
+
+TEST_F(MeshTest, MeshesWithoutColoursHaveNone) {
+  const TriangleMesh mesh = load_mesh(write("plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_TRUE(mesh.colors.empty());
+}
+
 TEST_F(MeshTest, OffCubeOfQuads) {
   const TriangleMesh mesh = load_mesh(write("cube.off", R"(OFF
 # the unit cube, quads wound counter-clockwise seen from outside

@@ -167,6 +167,37 @@ TEST(Renderer, SceneErrorsNameTheLineAndKey) {
   EXPECT_NE(mesh.find("vertex index out of range"), std::string::npos) << mesh;
 }
 
+TEST(Renderer, VertexColoursReachTheTextureAsCd) {
+  const auto dir = std::filesystem::temp_directory_path() / "proctex_renderer_cd";
+  std::filesystem::create_directories(dir);
+  // A triangle facing the camera: red at (-2, 0), green at (2, 0), blue at (0, 3).
+  std::ofstream(dir / "rgb.ply") << "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                    "property float x\nproperty float y\nproperty float z\n"
+                                    "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                                    "element face 1\nproperty list uchar int vertex_indices\n"
+                                    "end_header\n-2 0 0 255 0 0\n2 0 0 0 255 0\n0 3 0 0 0 255\n"
+                                    "3 0 1 2\n";
+  std::ofstream(dir / "cd.ptl") << "varying vec4 Cd;\nvoid main() { gl_FragColor = Cd; }\n";
+  Scene scene;
+  scene.settings.width = scene.settings.height = 40;
+  scene.camera.position = vec3(0.0f, 1.0f, -6.0f);
+  scene.camera.look_at = vec3(0.0f, 1.0f, 0.0f);
+  Object mesh;
+  mesh.shape.kind = Shape::Kind::Mesh;
+  mesh.shape.mesh_path = (dir / "rgb.ply").string();
+  mesh.texture = (dir / "cd.ptl").string();
+  scene.objects.push_back(mesh);
+  RenderOptions with_aovs;
+  with_aovs.aovs = true;
+  const RenderResult r = render(scene, with_aovs);
+  // At the centroid the three colours mix equally; near a corner, that corner's colour leads.
+  const auto centroid = project(scene, vec3(0.0f, 1.0f, 0.0f));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.albedo.at(centroid[0], centroid[1], c), 1.0f / 3.0f, 0.05f);
+  const auto near_blue = project(scene, vec3(0.0f, 2.5f, 0.0f));
+  EXPECT_GT(r.albedo.at(near_blue[0], near_blue[1], 2), 0.7f);
+  EXPECT_LT(r.albedo.at(near_blue[0], near_blue[1], 0), 0.2f);
+}
+
 TEST(Renderer, TextureColourReachesTheFilm) {
   const auto dir = std::filesystem::temp_directory_path() / "proctex_renderer_test";
   std::filesystem::create_directories(dir);

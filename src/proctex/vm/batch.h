@@ -16,7 +16,7 @@ inline constexpr std::size_t kBatchLanes = 256;
 static_assert(kBatchLanes % 4 == 0);
 
 // Per-lane shading inputs. A null array stands for its default on every lane:
-// P = 0, N = (0, 0, 1), uv = 0, Pref = P, I = (0, 0, -1), C = 0.
+// P = 0, N = (0, 0, 1), uv = 0, Pref = P, I = (0, 0, -1), C = 0, Cd = (1, 1, 1, 1).
 struct ShadingBatch {
   std::size_t count = 0;  // lanes; any number (the batched executor splits it into chunks)
   // Lanes 4q .. 4q+3 form a 2x2 pixel quad: (x, y), (x+1, y), (x, y+1), (x+1, y+1), y up, so
@@ -29,6 +29,8 @@ struct ShadingBatch {
   const float* I[3] = {};
   // Concentrations of up to four chemicals (reaction-diffusion reaction terms written in PTL).
   const float* C[4] = {};
+  // The surface's colour (RGBA) where the renderer has one: a mesh's vertex colours.
+  const float* Cd[4] = {};
   float time = 0.0f;  // the uniform input `time`
   // The uniform input `tile`: the P-space size of one period for tileable bakes; 0 when the
   // output need not tile.

@@ -132,6 +132,7 @@ detail::InputSource input_source(std::string_view name) {
   if (name == "I") return detail::InputSource::I;
   if (name == "tile") return detail::InputSource::Tile;
   if (name == "C") return detail::InputSource::C;
+  if (name == "Cd") return detail::InputSource::Cd;
   return detail::InputSource::Time;
 }
 

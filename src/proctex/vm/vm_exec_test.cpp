@@ -305,6 +305,33 @@ TEST(VmExec, InputDefaultsAndTime) {
   }
 }
 
+TEST(VmExec, SurfaceColourDefaultsToWhiteAndReadsItsPlanes) {
+  Builder b;
+  b.color({b.input("Cd", 0), b.input("Cd", 1), b.input("Cd", 2), b.input("Cd", 3)});
+  const Executable exe(b.uniform_marked());
+  const ParameterValues params(exe);
+  std::vector<float> planes[4];
+  for (int c = 0; c < 4; ++c)
+    for (int i = 0; i < 8; ++i) planes[c].push_back(0.1f * static_cast<float>(c) + 0.01f * static_cast<float>(i));
+  for (int given = 0; given < 2; ++given) {
+    ShadingBatch batch;
+    batch.count = 8;
+    if (given)
+      for (int c = 0; c < 4; ++c) batch.Cd[c] = planes[c].data();
+    for (int which = 0; which < 2; ++which) {
+      Outputs out(8);
+      if (which == 0) {
+        BatchExecutor(exe, params).run(batch, out.batch());
+      } else {
+        ScalarExecutor(exe, params).run(batch, out.batch());
+      }
+      for (int c = 0; c < 4; ++c)
+        for (std::size_t i = 0; i < 8; ++i)
+          EXPECT_EQ(out.color[c][i], given ? planes[c][i] : 1.0f) << c << " " << i;
+    }
+  }
+}
+
 TEST(VmExec, OutputsByRoleAndName) {
   Builder b;
   const Reg x = b.input("P", 0);

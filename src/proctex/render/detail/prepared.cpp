@@ -94,7 +94,10 @@ PreparedScene prepare(const Scene& scene) {
     p.texture = prepare_texture(object.texture, object.parameters, object.parameter_origins, owner);
     if (p.texture.texture)
       for (const ir::InputBinding& input : p.texture.texture->program().inputs)
+      {
         p.needs_uv = p.needs_uv || input.name == "uv";
+        p.needs_color = p.needs_color || (input.name == "Cd" && !p.mesh.colors.empty());
+      }
     out.objects.push_back(std::move(p));
   }
   out.sky = prepare_texture(scene.background.texture, {}, {}, "the background");

@@ -40,6 +40,7 @@ struct PreparedObject {
   // normal and uv.
   bool projected_torus = false;
   bool needs_uv = false;              // the texture reads `uv`
+  bool needs_color = false;           // the texture reads `Cd` and the mesh has vertex colours
   PreparedTexture texture;            // empty texture: the material's colour
 };
 

@@ -47,12 +47,12 @@ struct Surface {
 
 // Object-space shading inputs of the lanes of one object's batch.
 struct ShadingInputs {
-  std::vector<float> planes;  // P(3) N(3) uv(2) I(3), each `count` long
+  std::vector<float> planes;  // P(3) N(3) uv(2) I(3) Cd(4), each `count` long
   std::size_t count = 0;
   // Every plane is written for every lane before it is read, so old contents need no clearing.
   void resize(std::size_t n) {
     count = n;
-    planes.resize(11 * n);
+    planes.resize(15 * n);
   }
   float* at(int plane) { return planes.data() + static_cast<std::size_t>(plane) * count; }
 };
@@ -61,6 +61,7 @@ struct ShadingInputs {
 struct ObjectHit {
   Vec3f p, n;
   Vec2f uv;
+  Vec4f color;  // the mesh's vertex colour, when the texture reads it
 };
 
 // Bump mapping from a height h on the surface (Mikkelsen 2010, "Bump mapping unparametrized
@@ -143,6 +144,10 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
     h.uv = uv[tri[0]] * b0 + uv[tri[1]] * b1 + uv[tri[2]] * b2;
   } else {
     h.uv = Vec2f{{b1, b2}};
+  }
+  if (o.needs_color) {
+    const auto& c = o.mesh.colors;
+    h.color = c[tri[0]] * b0 + c[tri[1]] * b1 + c[tri[2]] * b2;
   }
   return h;
 }
@@ -304,6 +309,8 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       }
       in.at(6)[s] = hits[s].uv[0];
       in.at(7)[s] = hits[s].uv[1];
+      if (object.needs_color)
+        for (int c = 0; c < 4; ++c) in.at(11 + c)[s] = hits[s].color[c];
     }
     // Outputs: colour (4), normal (3), material channels, height.
     thread_local std::vector<float> outputs;
@@ -325,6 +332,8 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       }
       batch.uv[0] = in.at(6);
       batch.uv[1] = in.at(7);
+      if (object.needs_color)
+        for (int c = 0; c < 4; ++c) batch.Cd[c] = in.at(11 + c);
       vm::OutputBatch out;
       for (int c = 0; c < 4; ++c) out.color[c] = out_plane(c);
       for (int c = 0; c < 3; ++c) out.normal[c] = out_plane(4 + c);

@@ -47,7 +47,7 @@ struct DecodedInstruction {
 };
 
 // Where a shading input comes from.
-enum class InputSource : std::uint8_t { P, N, Uv, Pref, I, Time, Tile, C };
+enum class InputSource : std::uint8_t { P, N, Uv, Pref, I, Time, Tile, C, Cd };
 
 struct InputSlot {
   ir::Reg reg;

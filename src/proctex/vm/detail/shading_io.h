@@ -25,6 +25,7 @@ inline const float* input_array(const ShadingBatch& batch, InputSource source, i
     case InputSource::Time: return nullptr;
     case InputSource::Tile: return nullptr;
     case InputSource::C: return batch.C[c];
+    case InputSource::Cd: return batch.Cd[c];
   }
   return nullptr;
 }
@@ -35,6 +36,7 @@ inline float input_default(const ShadingBatch& batch, InputSource source, int c)
     case InputSource::I: return c == 2 ? -1.0f : 0.0f;
     case InputSource::Time: return batch.time;
     case InputSource::Tile: return batch.tile[c & 1];
+    case InputSource::Cd: return 1.0f;
     default: return 0.0f;
   }
 }

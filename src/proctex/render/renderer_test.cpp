@@ -8,6 +8,8 @@
 
 #include "proctex/render/camera.h"
 #include "proctex/render/detail/optics.h"
+#include "proctex/render/detail/prepared.h"
+#include "proctex/mesh/normals.h"
 #include "proctex/render/film.h"
 #include "proctex/render/renderer.h"
 #include "proctex/render/scene_file.h"
@@ -196,6 +198,26 @@ TEST(Renderer, VertexColoursReachTheTextureAsCd) {
   const auto near_blue = project(scene, vec3(0.0f, 2.5f, 0.0f));
   EXPECT_GT(r.albedo.at(near_blue[0], near_blue[1], 2), 0.7f);
   EXPECT_LT(r.albedo.at(near_blue[0], near_blue[1], 0), 0.2f);
+}
+
+TEST(Renderer, AFittedMeshStandsOnTheDefaultGround) {
+  // A wide, flat mesh (4 x 0.5 x 1): fitted, its largest side is 2 and its bottom at y = -1.
+  const auto dir = std::filesystem::temp_directory_path() / "proctex_renderer_fit";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "slab.obj") << "v 0 3 0\nv 4 3 0\nv 4 3.5 1\nv 0 3.5 1\nf 1 2 3\nf 1 3 4\n";
+  Scene scene;
+  Object slab;
+  slab.shape.kind = Shape::Kind::Mesh;
+  slab.shape.mesh_path = (dir / "slab.obj").string();
+  slab.shape.fit_mesh = true;
+  scene.objects.push_back(slab);
+  const detail::PreparedScene prepared = detail::prepare(scene);
+  const mesh::Bounds box = mesh::bounds(prepared.objects[0].mesh);
+  EXPECT_NEAR(box.lo[1], -1.0f, 1e-6f);
+  EXPECT_NEAR(box.hi[1], -0.75f, 1e-6f);
+  EXPECT_NEAR(box.lo[0], -1.0f, 1e-6f);
+  EXPECT_NEAR(box.hi[0], 1.0f, 1e-6f);
+  EXPECT_NEAR(box.lo[2] + box.hi[2], 0.0f, 1e-6f);
 }
 
 TEST(Renderer, TextureColourReachesTheFilm) {

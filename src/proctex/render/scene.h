@@ -38,7 +38,7 @@ struct Shape {
   std::vector<Vec2f> profile;   // lathe: (radius, y) points, bottom to top, revolved about y
   std::string mesh_path;        // mesh: a file Assimp reads (OBJ, PLY, OFF, STL, glTF)
   std::string mesh_origin;      // where mesh_path was written, "FILE:LINE:COL: KEY", or empty
-  bool fit_mesh = false;        // mesh: centre it on the origin, largest extent 2
+  bool fit_mesh = false;        // mesh: largest extent 2, centred on the y axis, bottom at y = -1
 };
 
 // Moves the surface but not the texture: the texture is looked up at the undeformed (rest)

@@ -69,7 +69,12 @@ PreparedScene prepare(const Scene& scene) {
           if (object.shape.mesh_origin.empty()) throw;
           throw UserError(object.shape.mesh_origin + ": " + e.what());
         }
-        if (object.shape.fit_mesh) p.mesh = mesh::normalized_to_unit(p.mesh, 2.0f);
+        if (object.shape.fit_mesh) {
+          // Standing on y = -1, where the default scene's ground is, whatever its proportions.
+          p.mesh = mesh::normalized_to_unit(p.mesh, 2.0f);
+          const float lift = -1.0f - mesh::bounds(p.mesh).lo[1];
+          for (Vec3f& v : p.mesh.positions) v[1] += lift;
+        }
         if (p.mesh.normals.size() != p.mesh.positions.size())
           p.mesh.normals = mesh::smooth_normals(p.mesh);
         break;

@@ -82,6 +82,9 @@ void write_with_oiio(const Image& image, const fs::path& temp, const fs::path& s
   OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
   // Our pixels are never premultiplied; without this the PNG writer divides colour by alpha.
   spec.attribute("oiio:UnassociatedAlpha", 1);
+  // Without a DateTime the EXR writer stamps the current time (capDate), and the same image
+  // would give different bytes from run to run.
+  spec.attribute("DateTime", "");
   if (!out->open(temp.string(), spec)) throw fail(out->geterror());
   if (!out->write_image(type, data)) {
     const std::string message = out->geterror();

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <ctime>
+#include <iterator>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -95,6 +97,21 @@ TEST_F(ImageIoTest, ExrRoundTripsFloatsExactly) {
     write_image(image, p);
     expect_same(read_image(p), image, 0.0f);
   }
+}
+
+TEST_F(ImageIoTest, ExrBytesCarryNoTimestamp) {
+  // The same image must give the same file at any time: no capture date from the clock.
+  const Image image = quantized_ramp(5, 4, 3);
+  write_image(image, path("a.exr"));
+  std::ifstream in(path("a.exr"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  char today[16];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(today, sizeof today, "%Y:%m:%d", std::localtime(&now));
+  EXPECT_EQ(bytes.find(today), std::string::npos) << "the EXR holds today's date";
+  write_image(image, path("b.exr"));
+  std::ifstream again(path("b.exr"), std::ios::binary);
+  EXPECT_EQ(bytes, std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()));
 }
 
 TEST_F(ImageIoTest, NpyRoundTripsAndWritesNumpyHeader) {

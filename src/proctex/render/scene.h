@@ -76,6 +76,8 @@ struct Object {
 struct Background {
   Vec3f color = vec3(0.05f, 0.05f, 0.07f);
   std::string texture;  // a PTL sky: evaluated with P = the ray's direction; empty: color
+  std::vector<std::string> parameters;         // as Object's
+  std::vector<std::string> parameter_origins;  // as Object's
 };
 
 struct Settings {

@@ -65,7 +65,7 @@ constexpr std::string_view kTopKeys[] = {"camera", "settings", "background", "li
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov"};
 constexpr std::string_view kSettingsKeys[] = {"width",  "height",    "size",   "spp",
                                               "filter", "max_depth", "ambient"};
-constexpr std::string_view kBackgroundKeys[] = {"color", "texture"};
+constexpr std::string_view kBackgroundKeys[] = {"color", "texture", "parameters"};
 constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
                                            "color", "intensity", "shadows"};
 constexpr std::string_view kObjectKeys[] = {
@@ -411,6 +411,13 @@ class SceneReader {
              "give either color or texture, not both");
       background.texture = read_file(*node, "background.texture");
     }
+    if (const toml::node* node = table.get("parameters")) {
+      if (background.texture.empty())
+        fail(key_of(table, "parameters").source().begin, "background.parameters",
+             "set the uniforms of a texture, but the background has no texture");
+      read_parameters(read_table(*node, "background.parameters"), "background.parameters",
+                      background.parameters, background.parameter_origins);
+    }
     return background;
   }
 
@@ -454,7 +461,8 @@ class SceneReader {
       if (object.texture.empty())
         fail(key_of(table, "parameters").source().begin, prefix + ".parameters",
              "set the uniforms of a texture, but the object has no texture");
-      read_parameters(read_table(*node, prefix + ".parameters"), prefix + ".parameters", object);
+      read_parameters(read_table(*node, prefix + ".parameters"), prefix + ".parameters",
+                      object.parameters, object.parameter_origins);
     }
     if (const toml::node* node = table.get("material"))
       object.material =
@@ -553,8 +561,9 @@ class SceneReader {
   }
 
   // "NAME=VALUE" settings in file order, VALUE as `--set` takes it: "0.3" or "1,0.3,0.2", into
-  // the object's parameters, with where each was written.
-  void read_parameters(const toml::table& table, const std::string& prefix, Object& object) const {
+  // `parameters`, with where each was written in `origins`.
+  void read_parameters(const toml::table& table, const std::string& prefix,
+                       std::vector<std::string>& parameters, std::vector<std::string>& origins) const {
     struct Setting {
       toml::source_position where;
       std::string text, key;
@@ -587,8 +596,8 @@ class SceneReader {
     std::sort(settings.begin(), settings.end(),
               [](const Setting& a, const Setting& b) { return a.where < b.where; });
     for (Setting& setting : settings) {
-      object.parameters.push_back(std::move(setting.text));
-      object.parameter_origins.push_back(origin(setting.where, setting.key));
+      parameters.push_back(std::move(setting.text));
+      origins.push_back(origin(setting.where, setting.key));
     }
   }
 

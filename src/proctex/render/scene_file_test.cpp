@@ -319,6 +319,8 @@ scale = [1, 2, 3]
   expect_near(scene.objects[2].transform.point(vec3(1, 1, 1)), vec3(1, 2, 3));
 }
 
+constexpr std::string_view kSphereObject = "[[objects]]\nshape = \"sphere\"\n";
+
 TEST(SceneFileParameters, NumbersArraysAndBooleansBecomeSettings) {
   fs::path texture = fs::temp_directory_path() /
                      ("proctex_scene_file_param_" + std::to_string(::getpid()) + ".ptl");
@@ -332,6 +334,22 @@ TEST(SceneFileParameters, NumbersArraysAndBooleansBecomeSettings) {
   EXPECT_EQ(scene.objects[0].parameters,
             (std::vector<std::string>{"BrickColor=1,0.3,0.2", "BrickSize=0.25,0.001", "On=1",
                                       "Scale=-2.5"}));
+}
+
+TEST(SceneFileParameters, TheSkyTakesParametersAndEachSettingKnowsItsLine) {
+  fs::path texture = fs::temp_directory_path() /
+                     ("proctex_scene_file_sky_" + std::to_string(::getpid()) + ".ptl");
+  std::ofstream(texture) << "// placeholder\n";
+  const Scene scene = parse_scene("[background]\ntexture = \"" + texture.string() +
+                                      "\"\n[background.parameters]\nHaze = 0.5\nSun = [1, 2, 3]\n" +
+                                      std::string(kSphereObject),
+                                  "scene.toml");
+  fs::remove(texture);
+  EXPECT_EQ(scene.background.parameters, (std::vector<std::string>{"Haze=0.5", "Sun=1,2,3"}));
+  EXPECT_EQ(scene.background.parameter_origins,
+            (std::vector<std::string>{"scene.toml:4:1: background.parameters.Haze",
+                                      "scene.toml:5:1: background.parameters.Sun"}));
+  EXPECT_TRUE(scene.objects[0].parameter_origins.empty());
 }
 
 // --- Errors: "FILE:LINE:COL: KEY: what is wrong" ---------------------------------------------
@@ -493,6 +511,9 @@ TEST(SceneFileErrors, ConflictingKeys) {
                       "scene.toml:2:1: lights[0].direction: a point light has no direction");
   EXPECT_ERROR_PREFIX(with_sphere("[[lights]]\ntype = \"directional\"\nposition = [0, 1, 0]\n"),
                       "scene.toml:3:1: lights[0].position: a directional light has no position");
+  EXPECT_ERROR_PREFIX(with_sphere("[background.parameters]\nScale = 2\n"),
+                      "scene.toml:1:13: background.parameters: set the uniforms of a texture, but "
+                      "the background has no texture");
   EXPECT_ERROR_PREFIX(
       "[[objects]]\nshape = \"sphere\"\n[objects.parameters]\nScale = 2\n",
       "scene.toml:3:10: objects[0].parameters: set the uniforms of a texture, but the "
@@ -556,7 +577,8 @@ TEST(SceneFileExamples, EveryExampleSceneLoads) {
     SCOPED_TRACE(entry.path().string());
     Scene scene;
     ASSERT_EQ(error_of([&] { scene = load_scene(entry.path()); }), "");
-    if (!scene.background.texture.empty()) expect_texture_takes(scene.background.texture, {});
+    if (!scene.background.texture.empty())
+      expect_texture_takes(scene.background.texture, scene.background.parameters);
     for (const Object& object : scene.objects)
       if (!object.texture.empty()) expect_texture_takes(object.texture, object.parameters);
   }

@@ -105,7 +105,8 @@ PreparedScene prepare(const Scene& scene) {
       }
     out.objects.push_back(std::move(p));
   }
-  out.sky = prepare_texture(scene.background.texture, {}, {}, "the background");
+  out.sky = prepare_texture(scene.background.texture, scene.background.parameters,
+                            scene.background.parameter_origins, "the background");
   return out;
 }
 

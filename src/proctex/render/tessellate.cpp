@@ -14,6 +14,12 @@ constexpr float kPi = 3.14159265358979323846f;
 void grid(mesh::TriangleMesh& m, int cols, int rows,
           const std::function<void(float, float, Vec3f&, Vec3f&)>& surface) {
   const auto base = static_cast<std::uint32_t>(m.positions.size());
+  // Reserved: growing by doubling copied the torus's 33 000 vertices into fresh pages.
+  const std::size_t vertices = static_cast<std::size_t>(cols + 1) * static_cast<std::size_t>(rows + 1);
+  m.positions.reserve(m.positions.size() + vertices);
+  m.normals.reserve(m.normals.size() + vertices);
+  m.uv.reserve(m.uv.size() + vertices);
+  m.triangles.reserve(m.triangles.size() + 2 * static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
   for (int j = 0; j <= rows; ++j) {
     for (int i = 0; i <= cols; ++i) {
       const float u = static_cast<float>(i) / static_cast<float>(cols);

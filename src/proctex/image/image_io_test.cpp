@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <png.h>
+
 #include "proctex/base/error.h"
 
 namespace proctex::image {
@@ -112,6 +114,76 @@ TEST_F(ImageIoTest, ExrBytesCarryNoTimestamp) {
   write_image(image, path("b.exr"));
   std::ifstream again(path("b.exr"), std::ios::binary);
   EXPECT_EQ(bytes, std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()));
+}
+
+TEST_F(ImageIoTest, ExrKeepsChannelOrderBeyondFour) {
+  // EXR lists channels alphabetically (A before R, channel10 before channel4): reading must
+  // restore the written order for any count.
+  for (int c : {2, 5, 11}) {
+    Image image(3, 2, c);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = static_cast<float>(i);
+    const fs::path p = path("order" + std::to_string(c) + ".exr");
+    write_image(image, p);
+    expect_same(read_image(p), image, 0.0f);
+  }
+}
+
+// A PNG written by libpng itself, in a format proctex does not write (so reading is tested on
+// what other programs make): `rows` holds the packed samples, most significant byte first.
+void write_png_with(const fs::path& p, int width, int height, int depth, int color_type,
+                    const std::vector<std::uint8_t>& rows,
+                    const std::vector<png_color>& palette = {},
+                    const std::vector<std::uint8_t>& alpha = {}) {
+  std::FILE* file = std::fopen(p.c_str(), "wb");
+  ASSERT_NE(file, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), depth,
+               color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (!palette.empty()) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
+  if (!alpha.empty()) png_set_tRNS(png, info, alpha.data(), static_cast<int>(alpha.size()), nullptr);
+  png_write_info(png, info);
+  const std::size_t row_bytes = rows.size() / static_cast<std::size_t>(height);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, rows.data() + static_cast<std::size_t>(y) * row_bytes);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(file);
+}
+
+TEST_F(ImageIoTest, Png16BitPaletteAndLowBitDepthFilesAreRead) {
+  write_png_with(path("grey16.png"), 3, 1, 16, PNG_COLOR_TYPE_GRAY, {0x00, 0x00, 0xff, 0xff, 0x80, 0x00});
+  const Image grey = read_image(path("grey16.png"));
+  ASSERT_EQ(grey.width, 3);
+  ASSERT_EQ(grey.channels, 1);
+  EXPECT_EQ(grey.pixels[0], 0.0f);
+  EXPECT_EQ(grey.pixels[1], 1.0f);
+  EXPECT_NEAR(grey.pixels[2], 32768.0f / 65535.0f, 1e-7f);
+
+  // Palette with transparency: red, then half-transparent blue; becomes RGBA.
+  write_png_with(path("palette.png"), 2, 1, 8, PNG_COLOR_TYPE_PALETTE, {0, 1},
+                 {{255, 0, 0}, {0, 0, 255}}, {255, 128});
+  const Image indexed = read_image(path("palette.png"));
+  ASSERT_EQ(indexed.channels, 4);
+  const float expected[] = {1, 0, 0, 1, 0, 0, 1, 128.0f / 255.0f};
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(indexed.pixels[static_cast<std::size_t>(i)], expected[i], 1e-6f) << i;
+
+  // 1-bit grey, 8 pixels in one byte: 1 0 1 1 0 0 0 1.
+  write_png_with(path("bits.png"), 8, 1, 1, PNG_COLOR_TYPE_GRAY, {0xb1});
+  const Image bits = read_image(path("bits.png"));
+  ASSERT_EQ(bits.width, 8);
+  const float on[] = {1, 0, 1, 1, 0, 0, 0, 1};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(bits.pixels[static_cast<std::size_t>(i)], on[i]) << i;
+}
+
+TEST_F(ImageIoTest, TruncatedPngIsAnErrorNotACrash) {
+  write_image(quantized_ramp(16, 16, 3), path("whole.png"));
+  std::ifstream in(path("whole.png"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  write_bytes(path("cut.png"), bytes.substr(0, bytes.size() / 2));
+  const std::string message = error_of([&] { read_image(path("cut.png")); });
+  EXPECT_EQ(message, path("cut.png").string() + ": cannot read image: the file ends early (cut short?)");
 }
 
 TEST_F(ImageIoTest, NpyRoundTripsAndWritesNumpyHeader) {

@@ -1,0 +1,20 @@
+#pragma once
+// OpenEXR through the OpenEXR library directly (see png.h for why not OpenImageIO).
+#include <filesystem>
+
+#include "proctex/image/image.h"
+
+namespace proctex::image::detail {
+
+// Writes 32-bit float channels, zip-compressed, named as OpenImageIO names them: Y for one
+// channel, then R, G, B, A, and channel4, channel5, ... beyond four. No capture date is written,
+// so the same image gives the same bytes. `path` is where the bytes go (a temporary file);
+// `shown_path` is the name used in error messages.
+void write_exr(const Image& image, const std::filesystem::path& path,
+               const std::filesystem::path& shown_path);
+
+// Reads the data window of the first part, every channel converted to float: R, G, B, A first
+// (or Y, A), then the others by name (channelN by N). Half and integer channels are converted.
+Image read_exr(const std::filesystem::path& path);
+
+}  // namespace proctex::image::detail

@@ -1,0 +1,172 @@
+#include "proctex/image/detail/png.h"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "proctex/base/error.h"
+
+namespace proctex::image::detail {
+namespace fs = std::filesystem;
+
+namespace {
+
+// libpng reports errors through a callback that must not return; it jumps back to the setjmp
+// in the function that called libpng. The message is kept here on the way.
+struct PngError {
+  char message[256] = "unknown libpng error";
+};
+
+[[noreturn]] void on_error(png_structp png, png_const_charp message) {
+  auto* error = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(error->message, sizeof error->message, "%s", message ? message : "unknown error");
+  png_longjmp(png, 1);
+}
+
+void on_warning(png_structp, png_const_charp) {}  // nothing is printed from inside a library
+
+struct File {
+  explicit File(const fs::path& path, const char* mode) : handle(std::fopen(path.c_str(), mode)) {}
+  ~File() {
+    if (handle) std::fclose(handle);
+  }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  std::FILE* handle;
+};
+
+// What a read produces. It lives outside the function that calls setjmp, so that nothing the
+// jump skips over owns memory.
+struct Decoded {
+  png_uint_32 width = 0, height = 0;
+  int channels = 0, depth = 0;
+  std::vector<png_byte> samples;
+  std::vector<png_bytep> rows;
+};
+
+// Largest image read, in samples: 2^30 (4 GiB of floats), far beyond any texture.
+constexpr std::size_t kMaxSamples = std::size_t{1} << 30;
+
+bool decode(std::FILE* file, Decoded& out, PngError& error) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, file);
+  png_read_info(png, info);
+  const int color = png_get_color_type(png, info);
+  if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (color == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8)
+    png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (png_get_bit_depth(png, info) == 16) png_set_swap(png);  // to the machine's byte order
+  png_read_update_info(png, info);
+  out.width = png_get_image_width(png, info);
+  out.height = png_get_image_height(png, info);
+  out.channels = png_get_channels(png, info);
+  out.depth = png_get_bit_depth(png, info);
+  const std::size_t samples = std::size_t{out.width} * out.height * static_cast<std::size_t>(out.channels);
+  if (samples == 0 || samples > kMaxSamples) {
+    std::snprintf(error.message, sizeof error.message, "the image is %ux%u, too large to read",
+                  out.width, out.height);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  const std::size_t row_bytes = png_get_rowbytes(png, info);
+  out.samples.resize(row_bytes * out.height);
+  out.rows.resize(out.height);
+  for (png_uint_32 y = 0; y < out.height; ++y) out.rows[y] = out.samples.data() + y * row_bytes;
+  png_read_image(png, out.rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+bool encode(std::FILE* file, const std::vector<std::uint8_t>& samples, int width, int height,
+            int channels, PngError& error) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
+                                        PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               kColorTypes[channels - 1], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, samples.data() + static_cast<std::size_t>(y) * row_bytes);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void write_png(const std::vector<std::uint8_t>& samples, int width, int height, int channels,
+               const fs::path& path, const fs::path& shown_path) {
+  auto fail = [&](const std::string& what) {
+    return UserError(shown_path.string() + ": cannot write PNG: " + what);
+  };
+  File file(path, "wb");
+  if (!file.handle) throw fail(std::strerror(errno));
+  PngError error;
+  if (!encode(file.handle, samples, width, height, channels, error)) throw fail(error.message);
+  const bool flushed = std::fflush(file.handle) == 0 && !std::ferror(file.handle);
+  if (!flushed) throw fail(std::strerror(errno));
+}
+
+Image read_png(const fs::path& path) {
+  auto fail = [&](const std::string& what) {
+    return UserError(path.string() + ": cannot read image: " + what);
+  };
+  File file(path, "rb");
+  if (!file.handle) throw fail(std::strerror(errno));
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, sizeof signature, file.handle) != sizeof signature ||
+      png_sig_cmp(signature, 0, sizeof signature) != 0)
+    throw fail("not a PNG file (its first bytes are not the PNG signature)");
+  std::rewind(file.handle);
+  Decoded decoded;
+  PngError error;
+  if (!decode(file.handle, decoded, error)) {
+    // libpng's own reader says only "Read Error" when the file ends early.
+    if (std::strcmp(error.message, "Read Error") == 0) throw fail("the file ends early (cut short?)");
+    throw fail(error.message);
+  }
+  Image image(static_cast<int>(decoded.width), static_cast<int>(decoded.height), decoded.channels);
+  const std::size_t count = image.pixels.size();
+  if (decoded.depth == 16) {
+    for (std::size_t i = 0; i < count; ++i) {
+      std::uint16_t v;
+      std::memcpy(&v, decoded.samples.data() + 2 * i, sizeof v);
+      image.pixels[i] = static_cast<float>(v) / 65535.0f;
+    }
+  } else {
+    for (std::size_t i = 0; i < count; ++i)
+      image.pixels[i] = static_cast<float>(decoded.samples[i]) / 255.0f;
+  }
+  return image;
+}
+
+}  // namespace proctex::image::detail

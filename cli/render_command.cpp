@@ -55,9 +55,12 @@ render::Scene object_scene(const RenderArgs& a) {
   } else if (a.object == "sphere") {
     object.shape.kind = Shape::Kind::Sphere;
   } else if (a.object == "plane") {
+    // A wall facing the camera, standing on the ground: the plane z = 0, where 2D textures
+    // (drawing in P.xy, like the seed's brick shader) show.
     object.shape.kind = Shape::Kind::Plane;
-    object.shape.plane_size = 2.0f;
-    bottom = 0.0f;
+    object.shape.plane_size = 1.5f;
+    object.shape.plane_axis = 2;
+    bottom = -1.5f;
   } else if (a.object == "box") {
     object.shape.kind = Shape::Kind::Box;
     object.shape.half_size = vec3(0.8f, 0.8f, 0.8f);
@@ -83,7 +86,7 @@ render::Scene object_scene(const RenderArgs& a) {
     object.shape.fit_mesh = true;
   }
   scene.objects.push_back(object);
-  if (object.shape.kind != Shape::Kind::Plane) {
+  {
     render::Object ground;
     ground.name = "ground";
     ground.shape.kind = Shape::Kind::Plane;

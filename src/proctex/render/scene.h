@@ -34,7 +34,10 @@ struct Shape {
   float minor_radius = 0.42f;   // torus: the tube's radius
   float height = 2.0f;          // cylinder (along y, from -height/2 to height/2, capped)
   Vec3f half_size = vec3(1.0f, 1.0f, 1.0f);  // box
-  float plane_size = 0.0f;      // plane y = 0: half the side of the square; 0 = unbounded
+  float plane_size = 0.0f;      // plane: half the side of the square; 0 = unbounded
+  // plane: the axis of its normal: 1 (y), the ground y = 0, seen in (x, z); 2 (z), the wall
+  // z = 0, seen in (x, y), where 2D textures (P.xy, MCposition) draw; 0 (x), the plane x = 0
+  int plane_axis = 1;
   std::vector<Vec2f> profile;   // lathe: (radius, y) points, bottom to top, revolved about y
   std::string mesh_path;        // mesh: a file Assimp reads (OBJ, PLY, OFF, STL, glTF)
   std::string mesh_origin;      // where mesh_path was written, "FILE:LINE:COL: KEY", or empty

@@ -37,6 +37,7 @@ constexpr Named<Light::Type> kLightTypes[] = {{"point", Light::Type::Point},
 constexpr Named<Settings::Filter> kFilters[] = {{"box", Settings::Filter::Box},
                                                 {"gaussian", Settings::Filter::Gaussian},
                                                 {"mitchell", Settings::Filter::Mitchell}};
+constexpr Named<int> kPlaneAxes[] = {{"x", 0}, {"y", 1}, {"z", 2}};
 constexpr Named<Deformation::Kind> kDeformations[] = {{"twist", Deformation::Kind::Twist},
                                                       {"bend", Deformation::Kind::Bend},
                                                       {"taper", Deformation::Kind::Taper}};
@@ -51,7 +52,7 @@ struct ShapeInfo {
 constexpr ShapeInfo kShapes[] = {
     {"sphere", Shape::Kind::Sphere, {"radius"}},
     {"torus", Shape::Kind::Torus, {"radius", "minor_radius"}},
-    {"plane", Shape::Kind::Plane, {"size"}},
+    {"plane", Shape::Kind::Plane, {"size", "axis"}},
     {"box", Shape::Kind::Box, {"half_size"}},
     {"cylinder", Shape::Kind::Cylinder, {"radius", "height"}},
     {"lathe", Shape::Kind::Lathe, {"profile"}},
@@ -59,7 +60,7 @@ constexpr ShapeInfo kShapes[] = {
     {"mesh", Shape::Kind::Mesh, {"file"}},
 };
 constexpr std::string_view kShapeParameters[] = {"radius", "minor_radius", "height", "half_size",
-                                                 "size",   "profile",      "file"};
+                                                 "size",   "axis",         "profile", "file"};
 
 constexpr std::string_view kTopKeys[] = {"camera", "settings", "background", "lights", "objects"};
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov"};
@@ -69,8 +70,9 @@ constexpr std::string_view kBackgroundKeys[] = {"color", "texture", "parameters"
 constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
                                            "color", "intensity", "shadows"};
 constexpr std::string_view kObjectKeys[] = {
-    "name", "shape",     "radius", "minor_radius", "height",  "half_size",  "size",     "profile",
-    "file", "translate", "rotate", "scale",        "texture", "parameters", "material", "deform"};
+    "name", "shape",     "radius", "minor_radius", "height",  "half_size",  "size",     "axis",
+    "profile", "file", "translate", "rotate", "scale", "texture", "parameters", "material",
+    "deform"};
 constexpr std::string_view kMaterialKeys[] = {
     "diffuse", "specular", "roughness", "reflectivity", "transmission", "ior", "color"};
 constexpr std::string_view kDeformKeys[] = {"type", "amount"};
@@ -495,6 +497,8 @@ class SceneReader {
     read_optional(table, prefix, "height", shape.height, kPositive);
     read_optional(table, prefix, "half_size", shape.half_size, kPositive);
     read_optional(table, prefix, "size", shape.plane_size, kNonNegative);
+    if (const toml::node* node = table.get("axis"))
+      shape.plane_axis = read_choice(*node, prefix + ".axis", kPlaneAxes, "axis").value;
     if (const toml::node* node = table.get("profile"))
       shape.profile = read_profile(*node, prefix + ".profile");
     if (const toml::node* node = table.get("file")) {

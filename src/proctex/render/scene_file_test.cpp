@@ -127,6 +127,7 @@ radius = 0.5
 [[objects]]
 shape = "plane"
 size = 4
+axis = "z"
 
 [[objects]]
 shape = "box"
@@ -206,6 +207,7 @@ TEST_F(SceneFileFiles, FullSceneParsesToItsValues) {
   EXPECT_EQ(scene.objects[1].deformation.kind, Deformation::Kind::None);
   EXPECT_EQ(scene.objects[2].shape.kind, Shape::Kind::Plane);
   EXPECT_FLOAT_EQ(scene.objects[2].shape.plane_size, 4.0f);
+  EXPECT_EQ(scene.objects[2].shape.plane_axis, 2);
   EXPECT_EQ(scene.objects[3].shape.kind, Shape::Kind::Box);
   expect_near(scene.objects[3].shape.half_size, vec3(1, 2, 3));
   EXPECT_EQ(scene.objects[4].shape.kind, Shape::Kind::Cylinder);
@@ -466,6 +468,10 @@ TEST(SceneFileErrors, OutOfRangeValues) {
                       "scene.toml:3:17: objects[0].half_size[1]: must be > 0");
   EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"plane\"\nsize = -1\n",
                       "scene.toml:3:8: objects[0].size: must be >= 0");
+  EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"plane\"\naxis = \"w\"\n",
+                      "scene.toml:3:8: objects[0].axis: unknown axis 'w' (known: x, y, z)");
+  EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"sphere\"\naxis = \"z\"\n",
+                      "scene.toml:3:1: objects[0].axis: not a parameter of shape 'sphere'");
   EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"sphere\"\n[objects.material]\nior = 0\n",
                       "scene.toml:4:7: objects[0].material.ior: must be > 0 (got 0)");
   EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"sphere\"\n[objects.material]\nroughness = 0\n",

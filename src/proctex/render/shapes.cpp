@@ -202,16 +202,29 @@ std::optional<SurfaceHit> intersect_cylinder(double radius, double height, const
   });
 }
 
-std::optional<SurfaceHit> intersect_plane(double plane_size, const UnitRay& ray) {
+// The plane through the origin normal to `axis`, seen in the (u, v) axes of shapes.h's table.
+struct PlaneAxes {
+  int normal, u, v;
+};
+PlaneAxes plane_axes(int axis) {
+  if (axis == 0) return {0, 2, 1};
+  if (axis == 2) return {2, 0, 1};
+  return {1, 0, 2};
+}
+
+std::optional<SurfaceHit> intersect_plane(double plane_size, int axis, const UnitRay& ray) {
   if (plane_size < 0) return std::nullopt;
+  const PlaneAxes a = plane_axes(axis);
   const double half = plane_size > 0 ? plane_size : kUnboundedPlaneHalfSize;
-  if (ray.direction.y() == 0.0) return std::nullopt;
-  const double s = -ray.origin.y() / ray.direction.y();
+  if (ray.direction[a.normal] == 0.0) return std::nullopt;
+  const double s = -ray.origin[a.normal] / ray.direction[a.normal];
   const auto t = ray.accept(s);
   if (!t) return std::nullopt;
   const Dvec3 p = ray.at(s);
-  if (std::abs(p.x()) > half || std::abs(p.z()) > half) return std::nullopt;
-  return SurfaceHit{*t, vec3(0.0f, 1.0f, 0.0f), uv_of(p.x(), p.z())};
+  if (std::abs(p[a.u]) > half || std::abs(p[a.v]) > half) return std::nullopt;
+  Vec3f normal{};
+  normal[a.normal] = 1.0f;
+  return SurfaceHit{*t, normal, uv_of(p[a.u], p[a.v])};
 }
 
 // ---- Real roots of a polynomial of degree <= 4 by isolation ----
@@ -344,7 +357,7 @@ std::optional<SurfaceHit> intersect(const Shape& shape, const Ray& ray) {
   switch (shape.kind) {
     case Shape::Kind::Sphere: return intersect_sphere(shape.radius, *unit);
     case Shape::Kind::Torus: return intersect_torus(shape.radius, shape.minor_radius, *unit);
-    case Shape::Kind::Plane: return intersect_plane(shape.plane_size, *unit);
+    case Shape::Kind::Plane: return intersect_plane(shape.plane_size, shape.plane_axis, *unit);
     case Shape::Kind::Box: return intersect_box(shape.half_size, *unit);
     case Shape::Kind::Cylinder: return intersect_cylinder(shape.radius, shape.height, *unit);
     case Shape::Kind::Lathe:
@@ -362,7 +375,9 @@ Box3 bounds(const Shape& shape) {
     }
     case Shape::Kind::Plane: {
       const float half = shape.plane_size > 0 ? shape.plane_size : kUnboundedPlaneHalfSize;
-      return symmetric_box(half, 0.0f, half);
+      Vec3f extent = vec3(half, half, half);
+      extent[plane_axes(shape.plane_axis).normal] = 0.0f;
+      return symmetric_box(extent[0], extent[1], extent[2]);
     }
     case Shape::Kind::Box: return symmetric_box(shape.half_size[0], shape.half_size[1], shape.half_size[2]);
     case Shape::Kind::Cylinder: return symmetric_box(shape.radius, shape.height / 2, shape.radius);

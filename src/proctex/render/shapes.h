@@ -20,7 +20,8 @@ struct Ray {
 };
 
 // Where a ray meets a surface. The normal is unit length and points out of the solid (the plane
-// has no inside: its normal is always +y, whichever side the ray comes from). uv by shape, with
+// has no inside: its normal is always + its axis, +y by default, whichever side the ray comes
+// from). uv by shape, with
 // angles measured as atan2(z, x) from +x towards +z, so u grows the same way on every shape:
 //   sphere    u = longitude / 2pi in [0, 1], v = latitude from the south pole (y = -r) / pi
 //   torus     u = angle around the y axis / 2pi, v = angle around the tube / 2pi, both in
@@ -29,7 +30,7 @@ struct Ray {
 //             [-radius, radius] to [0, 1]
 //   box       per face, the two other axes mapped from [-half, half] to [0, 1]: (z, y) on the
 //             x faces, (x, z) on the y faces, (x, y) on the z faces
-//   plane     (x, z), unscaled
+//   plane     unscaled: (x, z) for the y axis, (x, y) for z, (z, y) for x
 struct SurfaceHit {
   float t;
   Vec3f normal;
@@ -51,7 +52,7 @@ struct Box3 {
   Vec3f lo, hi;
 };
 
-// The tight bounds of the shape. A plane's box is flat (lo.y = hi.y = 0). A lathe's box comes
+// The tight bounds of the shape. A plane's box is flat along its axis (lo = hi = 0 there). A lathe's box comes
 // from its profile. A mesh is not loaded here, so its box is empty (lo = +inf, hi = -inf).
 Box3 bounds(const Shape& shape);
 

@@ -515,6 +515,31 @@ TEST(ShapePlane, AnUnboundedPlaneIsAsLargeAsItsBounds) {
   expect_vec_near(b.hi, vec3(kUnboundedPlaneHalfSize, 0, kUnboundedPlaneHalfSize));
 }
 
+TEST(ShapePlane, OtherAxesGiveWallsWithTheirOwnUvAndBounds) {
+  Shape wall = plane(2.0f);
+  wall.plane_axis = 2;  // z = 0, seen in (x, y)
+  auto hit = intersect(wall, ray(vec3(0.5f, -0.75f, -3), vec3(0, 0, 1)));
+  ASSERT_TRUE(hit);
+  EXPECT_FLOAT_EQ(hit->t, 3.0f);
+  expect_vec_near(hit->normal, vec3(0, 0, 1));
+  EXPECT_FLOAT_EQ(hit->uv[0], 0.5f);
+  EXPECT_FLOAT_EQ(hit->uv[1], -0.75f);
+  EXPECT_FALSE(intersect(wall, ray(vec3(0, 2.5f, -3), vec3(0, 0, 1))));  // above its top
+  EXPECT_FALSE(intersect(wall, ray(vec3(0, 1, -3), vec3(0, -1, 0))));    // parallel
+  Box3 b = bounds(wall);
+  expect_vec_near(b.lo, vec3(-2, -2, 0));
+  expect_vec_near(b.hi, vec3(2, 2, 0));
+  Shape side = plane(1.0f);
+  side.plane_axis = 0;  // x = 0, seen in (z, y)
+  hit = intersect(side, ray(vec3(4, 0.25f, 0.5f), vec3(-1, 0, 0)));
+  ASSERT_TRUE(hit);
+  expect_vec_near(hit->normal, vec3(1, 0, 0));
+  EXPECT_FLOAT_EQ(hit->uv[0], 0.5f);
+  EXPECT_FLOAT_EQ(hit->uv[1], 0.25f);
+  b = bounds(side);
+  expect_vec_near(b.lo, vec3(0, -1, -1));
+}
+
 // ---- Box ----
 
 TEST(ShapeBox, EachFaceHasItsNormalAndPlanarUv) {

@@ -102,9 +102,18 @@ mesh::TriangleMesh tessellate(const Shape& shape, int resolution) {
     case Shape::Kind::Plane:
     default: {
       const float half = shape.plane_size > 0.0f ? shape.plane_size : 10.0f;
-      grid(m, n, n, [half](float u, float v, Vec3f& p, Vec3f& nn) {
-        nn = vec3(0.0f, 1.0f, 0.0f);
-        p = vec3((2.0f * u - 1.0f) * half, 0.0f, (2.0f * v - 1.0f) * half);
+      // The grid's u and v along the plane's two other axes, in the order that winds its
+      // triangles counter-clockwise about the normal: (x, z) about y, (y, x) about z, (z, y)
+      // about x.
+      const int normal = shape.plane_axis == 0 ? 0 : shape.plane_axis == 2 ? 2 : 1;
+      const int a = normal == 0 ? 2 : normal == 1 ? 0 : 1;
+      const int b = normal == 0 ? 1 : normal == 1 ? 2 : 0;
+      grid(m, n, n, [half, normal, a, b](float u, float v, Vec3f& p, Vec3f& nn) {
+        nn = Vec3f{};
+        nn[normal] = 1.0f;
+        p = Vec3f{};
+        p[a] = (2.0f * u - 1.0f) * half;
+        p[b] = (2.0f * v - 1.0f) * half;
       });
       break;
     }

@@ -11,18 +11,23 @@ namespace proctex::render {
 class CameraRays {
  public:
   CameraRays(const Camera& camera, int width, int height)
-      : origin_(camera.position), width_(width), height_(height) {
+      : origin_(camera.position) {
     forward_ = normalize(camera.look_at - camera.position);
     right_ = normalize(cross(camera.up, forward_));
     up_ = cross(forward_, right_);
-    tan_half_ = std::tan(camera.fov_degrees * 3.14159265358979323846f / 360.0f);
-    aspect_ = static_cast<float>(width) / static_cast<float>(height);
+    const float tan_half = std::tan(camera.fov_degrees * 3.14159265358979323846f / 360.0f);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    // direction() runs for every camera ray: scales, not divisions.
+    x_scale_ = 2.0f * aspect * tan_half / static_cast<float>(width);
+    x_offset_ = -aspect * tan_half;
+    y_scale_ = -2.0f * tan_half / static_cast<float>(height);
+    y_offset_ = tan_half;
   }
   const Vec3f& origin() const { return origin_; }
   // The (unnormalised) direction through film position (x, y), in pixels, y down.
   Vec3f direction(float x, float y) const {
-    const float sx = (2.0f * x / static_cast<float>(width_) - 1.0f) * aspect_ * tan_half_;
-    const float sy = (1.0f - 2.0f * y / static_cast<float>(height_)) * tan_half_;
+    const float sx = x * x_scale_ + x_offset_;
+    const float sy = y * y_scale_ + y_offset_;
     return forward_ + right_ * sx + up_ * sy;
   }
   // False when no ray through film positions [x0, x1] x [y0, y1] can reach the box
@@ -52,8 +57,7 @@ class CameraRays {
 
  private:
   Vec3f origin_, forward_, right_, up_;
-  float tan_half_ = 1.0f, aspect_ = 1.0f;
-  int width_, height_;
+  float x_scale_ = 0.0f, x_offset_ = 0.0f, y_scale_ = 0.0f, y_offset_ = 0.0f;
 };
 
 }  // namespace proctex::render

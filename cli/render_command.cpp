@@ -3,6 +3,7 @@
 //   [--frames A:B] [--aov normal,depth,albedo] -o OUT
 // proctex render SCENE.toml [the same options override the scene's] -o OUT
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,10 +25,11 @@ namespace proctex::cli {
 namespace {
 
 struct RenderArgs {
-  std::string input, object = "torus", output, size, filter, frames, aov;
+  std::string input, object = "torus", output, size, filter, frames, aov, tone_map;
   bool object_given = false;
   std::vector<std::string> settings;
   std::optional<int> spp, max_depth;
+  std::optional<float> exposure;
   int threads = 0;
   float time = 0.0f;
 };
@@ -99,6 +101,12 @@ render::Scene object_scene(const RenderArgs& a) {
   return scene;
 }
 
+render::Settings::ToneMap parse_tone_map(const std::string& text) {
+  if (text == "clamp") return render::Settings::ToneMap::Clamp;
+  if (text == "reinhard") return render::Settings::ToneMap::Reinhard;
+  throw UserError("--tone-map '" + text + "': expected clamp or reinhard");
+}
+
 render::Settings::Filter parse_filter(const std::string& text) {
   if (text == "gaussian") return render::Settings::Filter::Gaussian;
   if (text == "mitchell") return render::Settings::Filter::Mitchell;
@@ -106,10 +114,10 @@ render::Settings::Filter parse_filter(const std::string& text) {
   throw UserError("--filter '" + text + "': expected gaussian, mitchell or box");
 }
 
-void write_outputs(const render::RenderResult& r, const std::filesystem::path& out,
-                   const std::vector<std::string>& aovs) {
+void write_outputs(const render::RenderResult& r, const render::Settings& settings,
+                   const std::filesystem::path& out, const std::vector<std::string>& aovs) {
   const std::string ext = lower_extension(out);
-  image::write_image(ext == ".png" ? render::to_srgb(r.color) : r.color, out);
+  image::write_image(ext == ".png" ? render::to_display(r.color, settings) : r.color, out);
   for (const std::string& aov : aovs) {
     const image::Image& img = aov == "normal" ? r.normal : aov == "depth" ? r.depth : r.albedo;
     const std::filesystem::path p = out.parent_path() / (out.stem().string() + "_" + aov + ".exr");
@@ -161,6 +169,10 @@ void run_render(const RenderArgs& a) {
   if (a.max_depth && (*a.max_depth < 0 || *a.max_depth > 64))
     throw UserError("--max-depth " + std::to_string(*a.max_depth) + ": must be 0 to 64");
   if (a.max_depth) scene.settings.max_depth = *a.max_depth;
+  if (a.exposure && !std::isfinite(*a.exposure))
+    throw UserError("--exposure: expected a finite number of stops");
+  if (a.exposure) scene.settings.exposure = *a.exposure;
+  if (!a.tone_map.empty()) scene.settings.tone_map = parse_tone_map(a.tone_map);
 
   int first = 0, last = 1;
   const bool animation = !a.frames.empty();
@@ -199,7 +211,7 @@ void run_render(const RenderArgs& a) {
     options.progress = [&](int done, int total) { progress.update(done, total); };
     const render::RenderResult result = render::render(scene, options);
     progress.finish();
-    write_outputs(result, out, aovs);
+    write_outputs(result, scene.settings, out, aovs);
     std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.2f Mrays/s\n", out.string().c_str(),
                  scene.settings.width, scene.settings.height,
                  scene.settings.spp * scene.settings.spp, result.seconds,
@@ -228,6 +240,8 @@ void add_render_command(CLI::App& app) {
       ->allow_extra_args(false);  // one value per --set: the texture name is not taken as one
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");
+  cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");
+  cmd->add_option("--tone-map", a->tone_map, "clamp (default) or reinhard: how PNG colours over 1 show");
   cmd->add_option("--time", a->time, "the textures' input `time`")->capture_default_str();
   cmd->add_option("--frames", a->frames, "A:B: frames A to B-1 of a turntable, OUT_NNNN.ext");
   cmd->add_option("--aov", a->aov, "normal,depth,albedo: also write OUT_NAME.exr");

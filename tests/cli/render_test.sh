@@ -158,6 +158,7 @@ spawn expect_error 2 "--frames '1:3x': expected A:B" render "$tex" --frames 1:3x
 spawn expect_error 2 "--threads -3: must be 0 (all) or more" render "$tex" --threads -3 -o $o
 spawn expect_error 2 "a scene file sets its objects and their parameters itself" render "$examples/scenes/marble_donut.toml" --set Frequency=2 -o $o
 spawn expect_error 2 "--filter 'lanczos': expected gaussian, mitchell or box" render "$tex" --filter lanczos -o $o
+spawn expect_error 2 "--tone-map 'aces': expected clamp or reinhard" render "$tex" --tone-map aces -o $o
 spawn expect_error 2 "--aov 'colour': expected normal, depth or albedo" render "$tex" --aov normal,colour -o $o
 spawn expect_error 2 "--frames '5:2': expected 0 <= A < B" render "$tex" --frames 5:2 -o $o
 spawn expect_error 2 "--frames 'x': expected A:B, e.g. 0:24" render "$tex" --frames x -o $o

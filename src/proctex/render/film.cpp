@@ -142,6 +142,24 @@ void Film::resolve(int x0, int y0, int x1, int y1, FilmImages& out) const {
   }
 }
 
+image::Image to_display(const image::Image& linear, const Settings& settings) {
+  image::Image out = linear;
+  const float gain = std::exp2(settings.exposure);
+  const bool reinhard = settings.tone_map == Settings::ToneMap::Reinhard && out.channels >= 3;
+  const auto channels = static_cast<std::size_t>(out.channels);
+  for (std::size_t i = 0; i < out.pixel_count(); ++i) {
+    float* p = out.pixels.data() + i * channels;
+    for (std::size_t c = 0; c < channels; ++c) p[c] *= gain;
+    if (!reinhard) continue;
+    // Rec. 709 luminance; the colour is scaled as its luminance is, so the hue stays.
+    const float luminance = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+    if (!(luminance > 0.0f)) continue;
+    const float scale = 1.0f / (1.0f + luminance);
+    for (std::size_t c = 0; c < 3; ++c) p[c] *= scale;
+  }
+  return to_srgb(out);
+}
+
 image::Image to_srgb(const image::Image& linear) {
   image::Image out = linear;
   for (float& v : out.pixels) {

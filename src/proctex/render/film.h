@@ -81,4 +81,7 @@ class Film {
 // Linear RGB to sRGB-encoded values (IEC 61966-2-1), for 8-bit output.
 image::Image to_srgb(const image::Image& linear);
 
+// Linear RGB to the picture Settings asks for: exposure, tone map (scene.h), then sRGB.
+image::Image to_display(const image::Image& linear, const Settings& settings);
+
 }  // namespace proctex::render

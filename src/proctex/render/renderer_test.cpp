@@ -329,6 +329,26 @@ TEST(Renderer, FiltersIntegrateToAPositiveWeight) {
   EXPECT_NEAR(to_srgb(linear).pixels[0], 0.7354f, 1e-3f);
 }
 
+TEST(Film, ExposureAndToneMapShapeThePicture) {
+  image::Image linear(3, 1, 3);
+  const float values[] = {0.25f, 0.25f, 0.25f, 1.0f, 1.0f, 1.0f, 4.0f, 0.0f, 0.0f};
+  std::copy(std::begin(values), std::end(values), linear.pixels.begin());
+  Settings settings;
+  settings.exposure = 1.0f;  // twice as bright: 0.25 shows as 0.5
+  image::Image shown = to_display(linear, settings);
+  EXPECT_NEAR(shown.pixels[0], 0.7354f, 1e-3f);
+  EXPECT_NEAR(shown.pixels[3], 1.0f, 1e-6f);  // clamp: 2 clips
+  settings.exposure = 0.0f;
+  settings.tone_map = Settings::ToneMap::Reinhard;
+  shown = to_display(linear, settings);
+  const image::Image expected_grey = to_srgb(image::Image(1, 1, 3, 0.5f));  // L = 1 -> 1/2
+  EXPECT_NEAR(shown.pixels[3], expected_grey.pixels[0], 1e-6f);
+  // Red of luminance 0.85 rolls off to 4 / 1.85, still over 1 in red, and stays pure red.
+  EXPECT_NEAR(shown.pixels[6], 1.0f, 1e-6f);
+  EXPECT_EQ(shown.pixels[7], 0.0f);
+  EXPECT_LT(shown.pixels[0], to_srgb(linear).pixels[0]);  // dark values darken a little too
+}
+
 }  // namespace
 }  // namespace proctex::render
 

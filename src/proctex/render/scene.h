@@ -89,6 +89,11 @@ struct Settings {
   enum class Filter { Box, Gaussian, Mitchell } filter = Filter::Gaussian;
   int max_depth = 4;                    // reflection/refraction bounces
   float ambient = 0.08f;
+  // How the linear image becomes an 8-bit picture (PNG; EXR keeps the linear values): scaled by
+  // 2^exposure, then `clamp` clips at 1, `reinhard` maps luminance L to L / (1 + L) (keeping the
+  // hue), so that highlights roll off instead of clipping.
+  float exposure = 0.0f;
+  enum class ToneMap { Clamp, Reinhard } tone_map = ToneMap::Clamp;
 };
 
 struct Scene {

@@ -37,6 +37,8 @@ constexpr Named<Light::Type> kLightTypes[] = {{"point", Light::Type::Point},
 constexpr Named<Settings::Filter> kFilters[] = {{"box", Settings::Filter::Box},
                                                 {"gaussian", Settings::Filter::Gaussian},
                                                 {"mitchell", Settings::Filter::Mitchell}};
+constexpr Named<Settings::ToneMap> kToneMaps[] = {{"clamp", Settings::ToneMap::Clamp},
+                                                   {"reinhard", Settings::ToneMap::Reinhard}};
 constexpr Named<int> kPlaneAxes[] = {{"x", 0}, {"y", 1}, {"z", 2}};
 constexpr Named<Deformation::Kind> kDeformations[] = {{"twist", Deformation::Kind::Twist},
                                                       {"bend", Deformation::Kind::Bend},
@@ -64,8 +66,8 @@ constexpr std::string_view kShapeParameters[] = {"radius", "minor_radius", "heig
 
 constexpr std::string_view kTopKeys[] = {"camera", "settings", "background", "lights", "objects"};
 constexpr std::string_view kCameraKeys[] = {"position", "look_at", "up", "fov"};
-constexpr std::string_view kSettingsKeys[] = {"width",  "height",    "size",   "spp",
-                                              "filter", "max_depth", "ambient"};
+constexpr std::string_view kSettingsKeys[] = {"width",   "height",   "size",    "spp",     "filter",
+                                              "max_depth", "ambient", "exposure", "tone_map"};
 constexpr std::string_view kBackgroundKeys[] = {"color", "texture", "parameters"};
 constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
                                            "color", "intensity", "shadows"};
@@ -400,6 +402,9 @@ class SceneReader {
       settings.filter = read_choice(*node, "settings.filter", kFilters, "filter").value;
     read_optional(table, "settings", "max_depth", settings.max_depth, kMaxDepth);
     read_optional(table, "settings", "ambient", settings.ambient, kNonNegative);
+    read_optional(table, "settings", "exposure", settings.exposure);
+    if (const toml::node* node = table.get("tone_map"))
+      settings.tone_map = read_choice(*node, "settings.tone_map", kToneMaps, "tone map").value;
     return settings;
   }
 

@@ -81,6 +81,8 @@ spp = 3
 filter = "mitchell"
 max_depth = 6
 ambient = 0.1
+exposure = -0.5
+tone_map = "reinhard"
 
 [background]
 texture = "sky.ptl"
@@ -167,6 +169,8 @@ TEST_F(SceneFileFiles, FullSceneParsesToItsValues) {
   EXPECT_EQ(scene.settings.filter, Settings::Filter::Mitchell);
   EXPECT_EQ(scene.settings.max_depth, 6);
   EXPECT_FLOAT_EQ(scene.settings.ambient, 0.1f);
+  EXPECT_FLOAT_EQ(scene.settings.exposure, -0.5f);
+  EXPECT_EQ(scene.settings.tone_map, Settings::ToneMap::Reinhard);
   EXPECT_EQ(scene.background.texture, in_dir("scenes/sky.ptl"));
 
   ASSERT_EQ(scene.lights.size(), 2u);
@@ -468,6 +472,9 @@ TEST(SceneFileErrors, OutOfRangeValues) {
                       "scene.toml:3:17: objects[0].half_size[1]: must be > 0");
   EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"plane\"\nsize = -1\n",
                       "scene.toml:3:8: objects[0].size: must be >= 0");
+  EXPECT_ERROR_PREFIX(with_sphere("[settings]\ntone_map = \"aces\"\n"),
+                      "scene.toml:2:12: settings.tone_map: unknown tone map 'aces' (known: clamp, "
+                      "reinhard)");
   EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"plane\"\naxis = \"w\"\n",
                       "scene.toml:3:8: objects[0].axis: unknown axis 'w' (known: x, y, z)");
   EXPECT_ERROR_PREFIX("[[objects]]\nshape = \"sphere\"\naxis = \"z\"\n",

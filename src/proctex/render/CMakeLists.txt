@@ -8,7 +8,8 @@ add_library(proctex_render
   renderer.cpp
   detail/embree_scene.cpp
   detail/prepared.cpp
-  detail/shading.cpp)
+  detail/shading.cpp
+  detail/tile_merge.cpp)
 add_library(proctex::render ALIAS proctex_render)
 target_link_libraries(proctex_render PUBLIC proctex::texture proctex::mesh proctex::image
   proctex::base proctex_options PRIVATE embree tomlplusplus::tomlplusplus)

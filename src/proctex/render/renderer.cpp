@@ -14,17 +14,18 @@
 #include "proctex/render/camera.h"
 #include "proctex/render/detail/embree_scene.h"
 #include "proctex/render/detail/shading.h"
+#include "proctex/render/detail/tile_merge.h"
 #include "proctex/render/film.h"
 
 namespace proctex::render {
 namespace {
 
-// Film tiles are kTile pixels square; within a tile, camera rays are traced kBlock x kBlock
-// pixels at a time. The two are separate because they trade different costs: a tile's film
-// buffer and its merge cost per tile, so tiles should be large; a generation's rays, hits and
-// VM planes should stay in the core's cache (a 16x16-pixel block at 9 samples per pixel did not,
-// and ran 1.4x slower than 8x8).
-constexpr int kTile = 32;
+using detail::kTile;
+
+// Within a film tile (detail/tile_merge.h), camera rays are traced kBlock x kBlock pixels at a
+// time. The two sizes trade different costs: a tile's film buffer and its merge cost per tile,
+// so tiles should be large; a generation's rays, hits and VM planes should stay in the core's
+// cache (a 16x16-pixel block at 9 samples per pixel did not, and ran 1.4x slower than 8x8).
 constexpr int kBlock = 8;
 
 // The camera rays of one block: spp x spp strata per pixel; within a stratum, one jitter per
@@ -69,78 +70,6 @@ void camera_rays(const CameraRays& camera, int x0, int y0, int width, int height
   }
 }
 
-// The film's tiles: kTile-pixel squares in row-major order.
-struct TileGrid {
-  int width, height, columns, rows;
-  TileGrid(int w, int h) : width(w), height(h), columns((w + kTile - 1) / kTile), rows((h + kTile - 1) / kTile) {}
-  std::size_t count() const { return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows); }
-  int x0(std::size_t t) const { return static_cast<int>(t % static_cast<std::size_t>(columns)) * kTile; }
-  int y0(std::size_t t) const { return static_cast<int>(t / static_cast<std::size_t>(columns)) * kTile; }
-};
-
-// Adds finished tile films to the film in tile order, whatever order they finish in, so each
-// pixel's sum is formed in the same order for any thread count; merged buffers are reused.
-// A pixel is final once the last tile whose margin reaches it is merged, and is resolved into
-// the output images then, while other threads still trace.
-class OrderedMerge {
- public:
-  OrderedMerge(const TileGrid& grid, const Filter& filter, int channels, Film& film,
-               FilmImages& images)
-      : grid_(grid), filter_(filter), channels_(channels),
-        margin_(static_cast<int>(std::ceil(filter.radius()))), film_(film), images_(images),
-        waiting_(grid.count()) {}
-
-  std::unique_ptr<TileFilm> acquire(std::size_t t) {
-    const int x0 = grid_.x0(t), y0 = grid_.y0(t);
-    const int x1 = std::min(x0 + kTile, grid_.width), y1 = std::min(y0 + kTile, grid_.height);
-    std::unique_ptr<TileFilm> tile;
-    {
-      std::lock_guard lock(mutex_);
-      if (!free_.empty()) {
-        tile = std::move(free_.back());
-        free_.pop_back();
-      }
-    }
-    if (!tile) return std::make_unique<TileFilm>(x0, y0, x1, y1, filter_, channels_);
-    tile->reset(x0, y0, x1, y1);
-    return tile;
-  }
-
-  void finish(std::size_t index, std::unique_ptr<TileFilm> tile) {
-    std::lock_guard lock(mutex_);
-    waiting_[index] = std::move(tile);
-    while (next_ < waiting_.size() && waiting_[next_]) {
-      film_.merge(*waiting_[next_]);
-      resolve_final(next_);
-      free_.push_back(std::move(waiting_[next_]));
-      ++next_;
-    }
-  }
-
- private:
-  // Pixel x's last tile column is min((x + margin) / kTile, columns - 1); the pixels whose last
-  // tile is t are a kTile square shifted by the margin, reaching the image's edge in the last
-  // row and column.
-  void resolve_final(std::size_t t) {
-    const int column = static_cast<int>(t % static_cast<std::size_t>(grid_.columns));
-    const int row = static_cast<int>(t / static_cast<std::size_t>(grid_.columns));
-    const int x0 = std::max(0, column * kTile - margin_);
-    const int y0 = std::max(0, row * kTile - margin_);
-    const int x1 = column == grid_.columns - 1 ? grid_.width : std::min(grid_.width, (column + 1) * kTile - margin_);
-    const int y1 = row == grid_.rows - 1 ? grid_.height : std::min(grid_.height, (row + 1) * kTile - margin_);
-    if (x0 < x1 && y0 < y1) film_.resolve(x0, y0, x1, y1, images_);
-  }
-
-  const TileGrid& grid_;
-  const Filter& filter_;
-  int channels_, margin_;
-  Film& film_;
-  FilmImages& images_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<TileFilm>> waiting_, free_;
-  std::size_t next_ = 0;
-};
-
 }  // namespace
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
@@ -156,11 +85,11 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   const CameraRays camera(scene.camera, settings.width, settings.height);
   const Filter filter(settings.filter);
   const int channels = options.aovs ? kFilmChannels : kColorChannels;
-  const TileGrid grid(settings.width, settings.height);
+  const detail::TileGrid grid(settings.width, settings.height);
   const std::size_t tiles = grid.count();
   Film film(settings.width, settings.height, channels);
   FilmImages images = allocated.get();
-  OrderedMerge merge(grid, filter, channels, film, images);
+  detail::OrderedMerge merge(grid, filter, channels, film, images);
   std::atomic<double> rays{0.0};
   std::atomic<int> done{0};
   std::atomic<std::size_t> next_tile{0};

@@ -86,6 +86,28 @@ void TileFilm::add(const Sample& s) {
   }
 }
 
+void TileFilm::add_all(const std::vector<Sample>& samples) {
+  if (filter_.radius() > 0.5f || channels_ != kColorChannels) {
+    for (const Sample& s : samples)
+      if (s.on_film) add(s);
+    return;
+  }
+  // Box filter, colour only: each sample lands in its own pixel (film positions are >= 0, so
+  // truncation is floor).
+  for (const Sample& s : samples) {
+    if (!s.on_film) continue;
+    const int px = static_cast<int>(s.x) - x0_, py = static_cast<int>(s.y) - y0_;
+    if (px < 0 || py < 0 || px >= w_ || py >= h_) continue;
+    const std::size_t i = static_cast<std::size_t>(py) * static_cast<std::size_t>(w_) +
+                          static_cast<std::size_t>(px);
+    weights_[i] += 1.0f;
+    float* sum = sums_.data() + i * kColorChannels;
+    sum[0] += s.value[0];
+    sum[1] += s.value[1];
+    sum[2] += s.value[2];
+  }
+}
+
 void Film::merge(const TileFilm& tile) {
   for (int ty = 0; ty < tile.height(); ++ty) {
     const int y = tile.y0() + ty;

@@ -42,6 +42,8 @@ class TileFilm {
   // Covers another tile, zeroed, keeping the storage (a fresh buffer per tile costs page faults).
   void reset(int x0, int y0, int x1, int y1);
   void add(const Sample& s);
+  // add() for each sample on the film, with the box filter's common case in one tight loop.
+  void add_all(const std::vector<Sample>& samples);
   int x0() const { return x0_; }
   int y0() const { return y0_; }
   int width() const { return w_; }

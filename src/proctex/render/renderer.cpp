@@ -154,8 +154,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
           } else {
             trace_block(ping, pong, samples, shaders, stats);
           }
-          for (const Sample& s : samples)
-            if (s.on_film) tile->add(s);
+          tile->add_all(samples);
         }
       }
       merge.finish(t, std::move(tile));

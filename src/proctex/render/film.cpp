@@ -164,31 +164,35 @@ void Film::resolve(int x0, int y0, int x1, int y1, FilmImages& out) const {
   }
 }
 
+namespace {
+
+// sRGB's encoding curve (IEC 61966-2-1) of a value clamped to [0, 1].
+float encode_srgb(float v) {
+  const float x = std::clamp(v, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+}  // namespace
+
 image::Image to_display(const image::Image& linear, const Settings& settings) {
-  image::Image out = linear;
+  image::Image out = linear;  // the one copy: everything else is done in place
   const float gain = std::exp2(settings.exposure);
   const bool reinhard = settings.tone_map == Settings::ToneMap::Reinhard && out.channels >= 3;
   const auto channels = static_cast<std::size_t>(out.channels);
   for (std::size_t i = 0; i < out.pixel_count(); ++i) {
     float* p = out.pixels.data() + i * channels;
     for (std::size_t c = 0; c < channels; ++c) p[c] *= gain;
-    if (!reinhard) continue;
-    // Rec. 709 luminance; the colour is scaled as its luminance is, so the hue stays.
-    const float luminance = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
-    if (!(luminance > 0.0f)) continue;
-    const float scale = 1.0f / (1.0f + luminance);
-    for (std::size_t c = 0; c < 3; ++c) p[c] *= scale;
-  }
-  return to_srgb(out);
-}
-
-image::Image to_srgb(const image::Image& linear) {
-  image::Image out = linear;
-  for (float& v : out.pixels) {
-    const float x = std::clamp(v, 0.0f, 1.0f);
-    v = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+    if (reinhard) {
+      // Rec. 709 luminance; the colour is scaled as its luminance is, so the hue stays.
+      const float luminance = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+      if (luminance > 0.0f)
+        for (std::size_t c = 0; c < 3; ++c) p[c] /= 1.0f + luminance;
+    }
+    for (std::size_t c = 0; c < channels; ++c) p[c] = encode_srgb(p[c]);
   }
   return out;
 }
+
+image::Image to_srgb(const image::Image& linear) { return to_display(linear, Settings{}); }
 
 }  // namespace proctex::render

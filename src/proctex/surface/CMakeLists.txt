@@ -1,0 +1,23 @@
+add_library(proctex_surface
+  surface_mesh.cpp
+  sampling.cpp
+  spatial_grid.cpp
+  walk.cpp
+  relax.cpp
+  cells.cpp
+  laplacian.cpp
+  field.cpp
+  cell_ply.cpp
+  pipeline.cpp)
+add_library(proctex::surface ALIAS proctex_surface)
+target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
+
+if(PROCTEX_BUILD_TESTS)
+  find_package(Eigen3 REQUIRED NO_MODULE)
+  proctex_add_test(NAME surface_test HAS_SLOW
+    SOURCES surface_mesh_test.cpp
+      relax_test.cpp
+      cells_test.cpp
+      laplacian_test.cpp
+    LIBS proctex::surface Eigen3::Eigen)
+endif()

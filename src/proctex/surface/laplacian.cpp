@@ -1,0 +1,41 @@
+#include "proctex/surface/laplacian.h"
+
+#include <cmath>
+
+#include "proctex/base/error.h"
+
+namespace proctex::surface {
+
+LaplacianKind parse_laplacian(const std::string& name) {
+  if (name == "turk") return LaplacianKind::Turk;
+  if (name == "fv") return LaplacianKind::FiniteVolume;
+  throw UserError("--laplacian " + name + ": unknown Laplacian (use turk or fv)");
+}
+
+std::vector<float> laplacian_weights(const CellGraph& graph, LaplacianKind kind, float h) {
+  const std::size_t n = graph.size();
+  std::vector<float> w(graph.neighbours.size(), 0.0f);
+  if (kind == LaplacianKind::Turk) {
+    std::vector<double> perimeter(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) perimeter[i] += graph.edge_lengths[k];
+    const double scale = 2.0 * std::sqrt(3.0) / (static_cast<double>(h) * h);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+        const double mean = 0.5 * (perimeter[i] + perimeter[graph.neighbours[k]]);
+        w[k] = static_cast<float>(scale * graph.edge_lengths[k] / mean);
+      }
+    return w;
+  }
+  // Lengths scaled so the mean cell's area is h^2: l / d is unchanged, areas scale by k^2.
+  const double k = static_cast<double>(h) / graph.spacing;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double area = static_cast<double>(graph.areas[i]) * k * k;
+    for (std::uint32_t e = graph.offsets[i]; e < graph.offsets[i + 1]; ++e)
+      if (graph.distances[e] > 0.0f && area > 0.0)
+        w[e] = static_cast<float>(graph.edge_lengths[e] / graph.distances[e] / area);
+  }
+  return w;
+}
+
+}  // namespace proctex::surface

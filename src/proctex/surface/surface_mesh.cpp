@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <unordered_map>
 
 #include "proctex/base/error.h"
@@ -47,6 +48,7 @@ void weld(const mesh::TriangleMesh& in, SurfaceMesh& out) {
     remap[v] = it->second;
   }
   out.triangles.reserve(in.triangles.size());
+  std::set<std::array<std::uint32_t, 3>> seen;
   for (std::size_t t = 0; t < in.triangles.size(); ++t) {
     std::array<std::uint32_t, 3> tri{};
     for (int c = 0; c < 3; ++c) {
@@ -56,6 +58,12 @@ void weld(const mesh::TriangleMesh& in, SurfaceMesh& out) {
                         std::to_string(v) + ", but the mesh has " +
                         std::to_string(in.positions.size()) + " vertices");
       tri[static_cast<std::size_t>(c)] = remap[v];
+    }
+    std::array<std::uint32_t, 3> key = tri;
+    std::sort(key.begin(), key.end());
+    if (key[0] != key[1] && key[1] != key[2] && !seen.insert(key).second) {
+      ++out.duplicate_triangles;
+      continue;
     }
     out.triangles.push_back(tri);
   }
@@ -113,18 +121,20 @@ void connect(SurfaceMesh& m) {
     return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
   });
   m.across.assign(m.triangles.size(), {kNone, kNone, kNone});
+  std::size_t unique_edges = 0;
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    ++unique_edges;
     if (j - i > 2) {
-      const auto a = static_cast<std::uint32_t>(edges[i].key >> 32), b = static_cast<std::uint32_t>(edges[i].key);
-      std::string list;
-      for (std::size_t k = i; k < j; ++k) list += (k == i ? "" : ", ") + std::to_string(edges[k].triangle);
-      throw UserError(m.source + ": non-manifold edge from " + where(m.positions[a]) + " to " +
-                      where(m.positions[b]) + ": it is shared by " + std::to_string(j - i) +
-                      " triangles (" + list + "); a surface needs at most two per edge");
-    }
-    if (j - i == 2) {
+      if (m.nonmanifold_edges++ == 0) {
+        const auto a = static_cast<std::uint32_t>(edges[i].key >> 32), b = static_cast<std::uint32_t>(edges[i].key);
+        std::string list;
+        for (std::size_t k = i; k < j; ++k) list += (k == i ? "" : ", ") + std::to_string(edges[k].triangle);
+        m.first_nonmanifold = "the edge from " + where(m.positions[a]) + " to " + where(m.positions[b]) +
+                              " is shared by " + std::to_string(j - i) + " triangles (" + list + ")";
+      }
+    } else if (j - i == 2) {
       m.across[edges[i].triangle][edges[i].edge] = edges[i + 1].triangle;
       m.across[edges[i + 1].triangle][edges[i + 1].edge] = edges[i].triangle;
     } else {
@@ -132,6 +142,10 @@ void connect(SurfaceMesh& m) {
     }
     i = j;
   }
+  if (m.nonmanifold_edges * 20 > unique_edges)
+    throw UserError(m.source + ": not a surface: " + std::to_string(m.nonmanifold_edges) + " of its " +
+                    std::to_string(unique_edges) + " edges are shared by three or more triangles; " +
+                    m.first_nonmanifold);
   m.vertex_offsets.assign(m.positions.size() + 1, 0);
   for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
     if (!m.degenerate(t))

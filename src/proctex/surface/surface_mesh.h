@@ -33,6 +33,11 @@ struct SurfaceMesh {
   float diagonal = 0.0f;        // of the bounding box
   std::size_t boundary_edges = 0;
   std::size_t degenerate_triangles = 0;
+  std::size_t duplicate_triangles = 0;  // the same three vertices again (either winding): dropped
+  // Edges shared by three or more triangles (scans have such fins where range images were
+  // zippered): no single way across, so they are cut, as rims. `first_nonmanifold` says where.
+  std::size_t nonmanifold_edges = 0;
+  std::string first_nonmanifold;
 
   bool degenerate(std::uint32_t t) const { return areas[t] == 0.0f; }
   Vec3f corner(std::uint32_t t, int c) const { return positions[triangles[t][static_cast<std::size_t>(c)]]; }
@@ -46,9 +51,10 @@ Vec3f barycentric(const SurfaceMesh& mesh, std::uint32_t t, const Vec3f& p);
 Vec3f clamp_to_triangle(const SurfaceMesh& mesh, std::uint32_t t, const Vec3f& p);
 
 // Prepares `mesh`; `source` names it in messages. UserError, starting with the source, when a
-// position is not finite, an index is out of range, the surface has no area, or an edge is
-// shared by more than two triangles (non-manifold: a walk across it has no single way on; the
-// message names the edge's two vertices by position and the triangles' indices).
+// position is not finite, an index is out of range, the surface has no area, or more than 5% of
+// its edges are shared by three or more triangles (not a surface; the message names the first
+// such edge by its two vertices' positions and the triangles' indices). Fewer non-manifold
+// edges are cut and counted.
 SurfaceMesh prepare_surface(const mesh::TriangleMesh& mesh, std::string_view source);
 
 }  // namespace proctex::surface

@@ -61,8 +61,8 @@ TEST(SurfaceMesh, BrokenMeshesAreClearErrors) {
   fin.positions.push_back(vec3(0.5f, 0.5f, 1.0f));
   fin.triangles.push_back({0, 3, 4});  // a third triangle on the diagonal 0-3
   EXPECT_EQ(message_of(fin),
-            "broken.ply: non-manifold edge from (0, 0, 0) to (1, 1, 0): it is shared by 3 "
-            "triangles (0, 1, 2); a surface needs at most two per edge");
+            "broken.ply: not a surface: 1 of its 7 edges are shared by three or more triangles; "
+            "the edge from (0, 0, 0) to (1, 1, 0) is shared by 3 triangles (0, 1, 2)");
 
   mesh::TriangleMesh nan = testing::sheet(1, 1.0f);
   nan.positions[2][1] = std::nanf("");
@@ -77,6 +77,20 @@ TEST(SurfaceMesh, BrokenMeshesAreClearErrors) {
   flat.triangles = {{0, 1, 2}};
   EXPECT_EQ(message_of(flat), "broken.ply: the mesh has no surface area (every triangle is degenerate)");
   EXPECT_EQ(message_of(mesh::TriangleMesh{}), "broken.ply: the mesh has no triangles");
+}
+
+TEST(SurfaceMesh, AFewNonManifoldEdgesAreCutAndDuplicatesDropped) {
+  mesh::TriangleMesh m = testing::sheet(8, 1.0f);
+  m.positions.push_back(vec3(0.5f, 0.5f, 1.0f));
+  const auto fin = static_cast<std::uint32_t>(m.positions.size() - 1);
+  const auto diagonal = m.triangles[0];  // {0, 1, 10}: its edge 1-10 is shared with the next square
+  m.triangles.push_back({diagonal[1], diagonal[2], fin});
+  m.triangles.push_back({diagonal[2], diagonal[1], diagonal[0]});  // triangle 0 again, flipped
+  const SurfaceMesh s = prepare_surface(m, "scan");
+  EXPECT_EQ(s.duplicate_triangles, 1u);
+  EXPECT_EQ(s.nonmanifold_edges, 1u);
+  EXPECT_EQ(s.across[0][1], kNone);  // the cut edge
+  EXPECT_NE(s.across[0][2], kNone);  // the diagonal 10-0 still joins
 }
 
 TEST(SurfaceMesh, BarycentricAndClamp) {

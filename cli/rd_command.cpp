@@ -127,7 +127,7 @@ void run_rd(const RdArgs& a) {
 
   rd::SolverOptions options;
   options.dt = a.dt.value_or(model->default_dt());
-  options.steps = a.steps.value_or(model->default_steps(size.width, size.height));
+  options.steps = a.steps.value_or(model->default_steps(rd::Domain::grid(size.width, size.height)));
   options.boundary = parse_boundary(a.boundary);
   std::vector<AnisotropySetting> settings;
   for (const std::string& text : a.anisotropy) settings.push_back(parse_anisotropy(text));

@@ -1,5 +1,7 @@
 add_library(proctex_rd
   grid.cpp
+  domain.cpp
+  cell_solver.cpp
   model.cpp
   resample.cpp
   solver.cpp
@@ -14,7 +16,7 @@ add_library(proctex_rd
   kernels_avx2.cpp
   kernels_avx512.cpp)
 add_library(proctex::rd ALIAS proctex_rd)
-target_link_libraries(proctex_rd PUBLIC proctex::texture proctex::image proctex::base
+target_link_libraries(proctex_rd PUBLIC proctex::texture proctex::surface proctex::image proctex::base
   proctex_options)
 # The same kernel source compiled per instruction set; chosen at run time (proctex::active_isa).
 set_source_files_properties(kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "${PROCTEX_ISA_FLAGS_avx2}")
@@ -26,5 +28,7 @@ if(PROCTEX_BUILD_TESTS)
       rd_solver_test.cpp
       rd_pattern_test.cpp
       rd_model_test.cpp
-    LIBS proctex::rd)
+      rd_surface_test.cpp
+    LIBS proctex::rd proctex::surface)
+  target_compile_definitions(rd_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

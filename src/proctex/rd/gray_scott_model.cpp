@@ -35,26 +35,20 @@ class GrayScottModel final : public Model {
 
   std::string name() const override { return "gray-scott"; }
   std::vector<float> diffusion() const override { return {get("Du"), get("Dv")}; }
-  int default_steps(int, int) const override { return 10000; }
+  int default_steps(const Domain&) const override { return 10000; }
   std::string display_species() const override { return "v"; }
 
   // u = 1, v = 0, disturbed to u = 1/2, v = 1/4 (Pearson's perturbation) in squares of 10 x 10
   // cells at random places (Random), in a disc (Spot) or by an image; then +-1% noise.
-  Grid initial_state(int width, int height, const InitialState& init,
+  Grid initial_state(const Domain& domain, const InitialState& init,
                      std::uint64_t seed) const override {
-    Grid grid(width, height, species());
-    std::vector<float> weight = disturbance(width, height, init);
+    Grid grid(domain.width(), domain.height(), species());
+    std::vector<float> weight = domain.disturbance(init);
     SplitMix64 random(mix64(seed ^ 0x7065617273303933ull));  // "pears093"
     if (init.kind == InitialState::Kind::Random) {
-      const double area = static_cast<double>(width) * height / (256.0 * 256.0);
+      const double area = static_cast<double>(domain.cell_count()) / (256.0 * 256.0);
       const int squares = std::max(1, static_cast<int>(std::lround(get("seeds") * area)));
-      for (int q = 0; q < squares; ++q) {
-        const int x0 = static_cast<int>(random.below(static_cast<std::uint32_t>(width)));
-        const int y0 = static_cast<int>(random.below(static_cast<std::uint32_t>(height)));
-        for (int dy = 0; dy < 10; ++dy)
-          for (int dx = 0; dx < 10; ++dx)
-            weight[grid.index((x0 + dx) % width, (y0 + dy) % height)] = 1.0f;
-      }
+      domain.add_patches(weight, squares, 100, random);
     }
     for (std::size_t i = 0; i < grid.cell_count(); ++i) {
       const float w = weight[i];
@@ -64,7 +58,7 @@ class GrayScottModel final : public Model {
     return grid;
   }
 
-  std::unique_ptr<RowReaction> reaction(int, int) const override {
+  std::unique_ptr<RowReaction> reaction(const Domain&) const override {
     return std::make_unique<GrayScottReaction>(detail::GrayScottConstants{get("F"), get("k")});
   }
 };

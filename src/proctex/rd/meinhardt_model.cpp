@@ -39,33 +39,33 @@ class MeinhardtModel final : public Model {
     const float d1 = get("D1"), d2 = get("D2");
     return {d1, d1, 0.0f, d2, d2};
   }
-  int default_steps(int, int) const override { return 30000; }
+  int default_steps(const Domain&) const override { return 30000; }
   std::string display_species() const override { return "a"; }
 
   // The semi-stable equilibrium: a = b = d = e = p2 / (2 p1), c = 2 rate a^3 / p2.
-  Grid initial_state(int width, int height, const InitialState& init,
+  Grid initial_state(const Domain& domain, const InitialState& init,
                      std::uint64_t) const override {
-    Grid grid(width, height, species());
+    Grid grid(domain.width(), domain.height(), species());
     const float a = get("p2") / (2.0f * get("p1"));
     const float c = 2.0f * get("rate") * a * a * a / get("p2");
     const float start[] = {a, a, c, a, a};
     for (std::size_t s = 0; s < 5; ++s)
       std::fill(grid.planes[s].begin(), grid.planes[s].end(), start[s]);
-    const std::vector<float> weight = disturbance(width, height, init);
+    const std::vector<float> weight = domain.disturbance(init);
     for (std::size_t i = 0; i < weight.size(); ++i) grid.planes[0][i] += a * weight[i];
     return grid;
   }
 
-  std::vector<std::vector<float>> cell_data(int width, int height,
+  std::vector<std::vector<float>> cell_data(const Domain& domain,
                                             std::uint64_t seed) const override {
     SplitMix64 random(mix64(seed ^ 0x6d65696e68617264ull));  // "meinhard"
-    std::vector<float> factor(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    std::vector<float> factor(domain.cell_count());
     const float spread = get("spread");
     for (float& f : factor) f = 1.0f + spread * (2.0f * random.uniform() - 1.0f);
     return {std::move(factor)};
   }
 
-  std::unique_ptr<RowReaction> reaction(int, int) const override {
+  std::unique_ptr<RowReaction> reaction(const Domain&) const override {
     return std::make_unique<MeinhardtReaction>(
         detail::MeinhardtConstants{get("p1"), get("p2"), get("p3"), get("rate")});
   }

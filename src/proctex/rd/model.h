@@ -10,6 +10,7 @@
 
 #include "proctex/image/image.h"
 #include "proctex/rd/detail/rows.h"
+#include "proctex/rd/domain.h"
 #include "proctex/rd/grid.h"
 
 namespace proctex::rd {
@@ -18,14 +19,6 @@ struct Param {
   std::string name;
   float value = 0.0f;
   std::string help;
-};
-
-// How the simulation starts. Random: the model's own start (its equilibrium, with the model's
-// randomness). Spot: that start disturbed in a disc at the centre. Image: disturbed by the
-// image's luminance (0: not at all, 1: fully), resampled to the grid.
-struct InitialState {
-  enum class Kind { Random, Spot, Image } kind = Kind::Random;
-  const image::Image* image = nullptr;  // Kind::Image
 };
 
 // Computes rows of the reaction; one per thread, so it may keep scratch space.
@@ -53,23 +46,26 @@ class Model {
   // Grid spacing.
   float spacing() const { return get("h"); }
   virtual float default_dt() const { return 1.0f; }
-  // Steps the pattern needs to settle at the default dt on a grid of this size.
-  virtual int default_steps(int width, int height) const = 0;
+  // Steps the pattern needs to settle at the default dt on this domain.
+  virtual int default_steps(const Domain& domain) const = 0;
   // The species shown by a colour map unless --species names another.
   virtual std::string display_species() const = 0;
 
-  virtual Grid initial_state(int width, int height, const InitialState& init,
+  // The start on a domain: a Grid of its width x height (cells x 1 on a surface).
+  virtual Grid initial_state(const Domain& domain, const InitialState& init,
                              std::uint64_t seed) const = 0;
-  // Per-cell constants of the reaction (Turk's random beta), up to two planes of width x height.
-  virtual std::vector<std::vector<float>> cell_data(int width, int height,
-                                                    std::uint64_t seed) const;
-  virtual std::unique_ptr<RowReaction> reaction(int width, int height) const = 0;
+  // The start on a width x height grid.
+  Grid initial_state(int width, int height, const InitialState& init, std::uint64_t seed) const {
+    return initial_state(Domain::grid(width, height), init, seed);
+  }
+  // Per-cell constants of the reaction (Turk's random beta), up to two planes of the domain's
+  // cells.
+  virtual std::vector<std::vector<float>> cell_data(const Domain& domain, std::uint64_t seed) const;
+  // A reaction for rows (spans of cells) of this domain; ReactRow::first says where a row starts.
+  virtual std::unique_ptr<RowReaction> reaction(const Domain& domain) const = 0;
 
  protected:
   Model(std::vector<std::string> species, std::vector<Param> params);
-  // Disturbance weight of cell (x, y) for an initial state: 0 for Random, a disc of radius
-  // min(w, h) / 20 at the centre for Spot, the image's luminance for Image.
-  static std::vector<float> disturbance(int width, int height, const InitialState& init);
   void set_species(std::vector<std::string> species) { species_ = std::move(species); }
 
  private:

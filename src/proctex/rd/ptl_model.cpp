@@ -16,26 +16,47 @@ constexpr const char* kNames[] = {"a", "b", "c", "d"};
 
 class PtlReaction final : public RowReaction {
  public:
+  // On a grid, P = uv = the cell's centre in [0, 1]^2 (y up); on a surface, P is the cell's
+  // site and N the surface's normal there.
   PtlReaction(const texture::Texture& texture, const vm::ParameterValues& parameters,
-              std::array<float, 4> decay, int count, int width, int height)
-      : evaluator_(texture, parameters, {}), decay_(decay), count_(count),
-        width_(static_cast<std::size_t>(width)), height_(height),
-        scratch_(static_cast<std::size_t>(width) * 6) {
+              std::array<float, 4> decay, int count, const Domain& domain)
+      : evaluator_(texture, parameters, {}), decay_(decay), count_(count), domain_(domain),
+        width_(domain.is_grid() ? static_cast<std::size_t>(domain.width()) : 0),
+        scratch_(std::max<std::size_t>(width_, 1) * 6) {
     float* x = scratch_.data();
     for (std::size_t i = 0; i < width_; ++i)
-      x[i] = (static_cast<float>(i) + 0.5f) / static_cast<float>(width);
+      x[i] = (static_cast<float>(i) + 0.5f) / static_cast<float>(domain.width());
+    if (const surface::CellGraph* graph = domain.graph()) {
+      for (int c = 0; c < 3; ++c) {
+        sites_[c].resize(graph->size());
+        normals_[c].resize(graph->size());
+        for (std::size_t i = 0; i < graph->size(); ++i) {
+          sites_[c][i] = graph->sites[i].position[c];
+          normals_[c][i] = graph->normals[i][c];
+        }
+      }
+    }
   }
 
   void react(const detail::ReactRow& row) override {
+    const auto n = static_cast<std::size_t>(row.width);
+    if (scratch_.size() < n * 6) scratch_.resize(n * 6);
     float* x = scratch_.data();
-    float* y = x + width_;
-    float* r[4] = {y + width_, y + 2 * width_, y + 3 * width_, y + 4 * width_};
-    std::fill_n(y, width_,
-                1.0f - (static_cast<float>(row.row) + 0.5f) / static_cast<float>(height_));
+    float* y = x + n;
+    float* r[4] = {y + n, y + 2 * n, y + 3 * n, y + 4 * n};
     vm::ShadingBatch batch;
-    batch.count = width_;
-    batch.P[0] = batch.uv[0] = x;
-    batch.P[1] = batch.uv[1] = y;
+    batch.count = n;
+    if (domain_.is_grid()) {
+      std::fill_n(y, n,
+                  1.0f - (static_cast<float>(row.row) + 0.5f) / static_cast<float>(domain_.height()));
+      batch.P[0] = batch.uv[0] = x;
+      batch.P[1] = batch.uv[1] = y;
+    } else {
+      for (int c = 0; c < 3; ++c) {
+        batch.P[c] = sites_[c].data() + row.first;
+        batch.N[c] = normals_[c].data() + row.first;
+      }
+    }
     for (int s = 0; s < count_; ++s) batch.C[s] = row.mid[s];
     vm::OutputBatch out;
     for (int c = 0; c < 4; ++c) out.color[c] = r[c];
@@ -48,7 +69,7 @@ class PtlReaction final : public RowReaction {
       const float* __restrict rate = r[s];
       float* __restrict o = row.out[s];
       const float b = decay_[static_cast<std::size_t>(s)];
-      for (std::size_t i = 0; i < width_; ++i) o[i] = c[i] + dt * (lap[i] - b * c[i] + rate[i]);
+      for (std::size_t i = 0; i < n; ++i) o[i] = c[i] + dt * (lap[i] - b * c[i] + rate[i]);
     }
   }
 
@@ -56,9 +77,10 @@ class PtlReaction final : public RowReaction {
   texture::Evaluator evaluator_;
   std::array<float, 4> decay_;
   int count_;
+  Domain domain_;
   std::size_t width_;
-  int height_;
   std::vector<float> scratch_;
+  std::vector<float> sites_[3], normals_[3];
 };
 
 std::vector<Param> general_params() {
@@ -110,13 +132,13 @@ class GeneralModel final : public Model {
     for (const std::string& s : species()) rates.push_back(get("D" + s));
     return rates;
   }
-  int default_steps(int, int) const override { return 5000; }
+  int default_steps(const Domain&) const override { return 5000; }
   std::string display_species() const override { return "a"; }
 
-  Grid initial_state(int width, int height, const InitialState& init,
+  Grid initial_state(const Domain& domain, const InitialState& init,
                      std::uint64_t seed) const override {
-    Grid grid(width, height, species());
-    const std::vector<float> weight = disturbance(width, height, init);
+    Grid grid(domain.width(), domain.height(), species());
+    const std::vector<float> weight = domain.disturbance(init);
     SplitMix64 random(mix64(seed ^ 0x67656e6572616c31ull));  // "general1"
     const float noise = get("noise");
     for (std::size_t s = 0; s < species().size(); ++s) {
@@ -129,11 +151,11 @@ class GeneralModel final : public Model {
     return grid;
   }
 
-  std::unique_ptr<RowReaction> reaction(int width, int height) const override {
+  std::unique_ptr<RowReaction> reaction(const Domain& domain) const override {
     std::array<float, 4> decay{};
     for (std::size_t s = 0; s < species().size(); ++s) decay[s] = get("b" + species()[s]);
     return std::make_unique<PtlReaction>(*texture_, uniforms_, decay,
-                                         static_cast<int>(species().size()), width, height);
+                                         static_cast<int>(species().size()), domain);
   }
 
  private:

@@ -65,13 +65,13 @@ TEST(RdModel, TuringStartsAtFourWithRandomBeta) {
   const Grid grid = model->initial_state(20, 10, {}, 1);
   for (float v : grid.planes[0]) EXPECT_EQ(v, 4.0f);
   for (float v : grid.planes[1]) EXPECT_EQ(v, 4.0f);
-  const auto cells = model->cell_data(20, 10, 9);
+  const auto cells = model->cell_data(Domain::grid(20, 10), 9);
   ASSERT_EQ(cells.size(), 1u);
   const auto [lo, hi] = std::minmax_element(cells[0].begin(), cells[0].end());
   EXPECT_GE(*lo, 11.9f);
   EXPECT_LE(*hi, 12.1f);
   EXPECT_GT(*hi - *lo, 0.1f);  // it does vary
-  EXPECT_EQ(model->cell_data(20, 10, 9), cells);  // and the seed fixes it
+  EXPECT_EQ(model->cell_data(Domain::grid(20, 10), 9), cells);  // and the seed fixes it
 }
 
 TEST(RdModel, MeinhardtEquilibriumIsStationaryWithoutRandomness) {

@@ -202,7 +202,7 @@ TEST_P(RdGrayScottPreset, GivesItsClass) {
   const int n = 128;
   Grid grid = model->initial_state(n, n, {}, param.seed);
   SolverOptions options = one_thread();
-  options.steps = model->default_steps(n, n);
+  options.steps = model->default_steps(Domain::grid(n, n));
   simulate(*model, grid, options);
   const std::vector<float>& v = grid.planes[static_cast<std::size_t>(grid.find("v"))];
   ASSERT_GT(value_range(v), 0.1f) << "no pattern: the start died out or filled the grid";

@@ -184,7 +184,7 @@ class Engine {
         current_(grid.width, grid.height, species_), next_(grid.width, grid.height, species_),
         kernels_(detail::row_kernels(active_isa())) {
     load(grid);
-    cell_ = model.cell_data(width_, height_, options.seed);
+    cell_ = model.cell_data(Domain::grid(width_, height_), options.seed);
     if (!options.diffusion_scale.empty()) {
       map_.emplace(width_, height_, 1);
       for (int y = 0; y < height_; ++y) {
@@ -196,7 +196,7 @@ class Engine {
     }
     fused_ = std::max(1, options.fused_steps);
     // The built-in reactions work out the plain 5-point term in their own loop.
-    fused_diffusion_ = !map_ && model.reaction(1, 1)->fuses_diffusion();
+    fused_diffusion_ = !map_ && model.reaction(Domain::grid(1, 1))->fuses_diffusion();
     for (const StencilWeights& w : weights_) fused_diffusion_ = fused_diffusion_ && !w.diagonal();
     const int threads = options.threads > 0 ? options.threads : hardware_threads();
     // Enough bands to keep every thread busy, each tall enough that the rows recomputed at
@@ -268,7 +268,7 @@ class Engine {
                              current_.stride);
     ws->lap = AlignedFloats(species_ * current_.stride);
     ws->zeros = AlignedFloats(current_.stride);
-    ws->reaction = model_.reaction(width_, height_);
+    ws->reaction = model_.reaction(Domain::grid(width_, height_));
     return ws;
   }
 
@@ -303,6 +303,7 @@ class Engine {
         react.width = width_;
         react.dt = plan_.dt;
         react.row = p;
+        react.first = static_cast<std::size_t>(p) * static_cast<std::size_t>(width_);
         react.time = static_cast<float>(time + (j - 1) * static_cast<double>(plan_.dt));
         for (std::size_t c = 0; c < cell_.size() && c < 2; ++c)
           react.cell[c] = cell_[c].data() + static_cast<std::size_t>(p) * width_;
@@ -361,20 +362,19 @@ class Engine {
 
 }  // namespace detail
 
-StepPlan plan_steps(const Model& model, const SolverOptions& options) {
-  const Stencils s = stencils(model, options);
+StepPlan plan_steps(double limit, const SolverOptions& options) {
   StepPlan plan;
-  plan.limit = static_cast<float>(s.limit);
+  plan.limit = static_cast<float>(limit);
   plan.dt = options.dt;
-  if (static_cast<double>(options.dt) > s.limit * (1.0 + 1e-6)) {
+  if (static_cast<double>(options.dt) > limit * (1.0 + 1e-6)) {
     if (options.strict)
       throw UserError("--dt " + number(options.dt) + " exceeds the explicit stability limit " +
-                      number(s.limit) +
+                      number(limit) +
                       " for these diffusion rates (dt <= 2 h^2 / (4 (Dxx + Dyy) + 2 |Dxy|)); "
                       "give a smaller --dt, or leave out --strict to sub-step");
     // Sub-steps stay 10% under the limit: at the limit itself the grid's checkerboard mode
     // is only neutral for diffusion, and a reaction's own dynamics can make it grow.
-    const double target = 0.9 * s.limit;
+    const double target = 0.9 * limit;
     plan.substeps = static_cast<int>(std::ceil(options.dt / target * (1.0 - 1e-9)));
     plan.substeps = std::max(plan.substeps, 2);
     plan.dt = static_cast<float>(static_cast<double>(options.dt) / plan.substeps);
@@ -384,6 +384,10 @@ StepPlan plan_steps(const Model& model, const SolverOptions& options) {
     }
   }
   return plan;
+}
+
+StepPlan plan_steps(const Model& model, const SolverOptions& options) {
+  return plan_steps(stencils(model, options).limit, options);
 }
 
 Simulation::Simulation(const Model& model, const Grid& initial, SolverOptions options)

@@ -58,6 +58,9 @@ struct StepPlan {
 // The plan for these options; UserError when strict and dt exceeds the limit, or when dt, the
 // anisotropy or the diffusion scale is not a positive finite number.
 StepPlan plan_steps(const Model& model, const SolverOptions& options);
+// The plan for a domain whose largest stable dt is `limit`; UserError when strict and dt
+// exceeds it.
+StepPlan plan_steps(double limit, const SolverOptions& options);
 
 struct RunReport {
   StepPlan plan;

@@ -40,32 +40,32 @@ class TuringModel final : public Model {
   // The pattern's growth rate scales with s. At Turk's parameters the uniform state is exactly
   // marginally stable (Da = 4 Db), so spots grow only from cells whose random beta is above
   // its mean; they have settled by about 50 / s steps, and the budget doubles that.
-  int default_steps(int, int) const override {
+  int default_steps(const Domain&) const override {
     return static_cast<int>(std::clamp(100.0f / get("s"), 1000.0f, 200000.0f));
   }
   std::string display_species() const override { return "b"; }
 
-  Grid initial_state(int width, int height, const InitialState& init,
+  Grid initial_state(const Domain& domain, const InitialState& init,
                      std::uint64_t) const override {
-    Grid grid(width, height, species());
+    Grid grid(domain.width(), domain.height(), species());
     std::fill(grid.planes[0].begin(), grid.planes[0].end(), get("a0"));
     std::fill(grid.planes[1].begin(), grid.planes[1].end(), get("b0"));
     // A disturbance raises b, which the activator a answers by falling: spots start there.
-    const std::vector<float> weight = disturbance(width, height, init);
+    const std::vector<float> weight = domain.disturbance(init);
     for (std::size_t i = 0; i < weight.size(); ++i) grid.planes[1][i] += 4.0f * weight[i];
     return grid;
   }
 
-  std::vector<std::vector<float>> cell_data(int width, int height,
+  std::vector<std::vector<float>> cell_data(const Domain& domain,
                                             std::uint64_t seed) const override {
     SplitMix64 random(mix64(seed ^ 0x7475726b31393931ull));  // "turk1991"
-    std::vector<float> beta(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    std::vector<float> beta(domain.cell_count());
     const float mean = get("beta"), spread = get("beta_spread");
     for (float& b : beta) b = mean + spread * (2.0f * random.uniform() - 1.0f);
     return {std::move(beta)};
   }
 
-  std::unique_ptr<RowReaction> reaction(int, int) const override {
+  std::unique_ptr<RowReaction> reaction(const Domain&) const override {
     return std::make_unique<TuringReaction>(detail::TuringConstants{get("s"), get("alpha")});
   }
 };

@@ -92,7 +92,7 @@ void expect_conserves(const SurfaceMesh& s, LaplacianKind kind) {
     const std::vector<double> lap = apply(g, w, c);
     for (std::size_t i = 0; i < g.size(); ++i) c[i] += 0.05 * lap[i];
   }
-  EXPECT_NEAR(total() / before, 1.0, 1e-9);
+  EXPECT_NEAR(total() / before, 1.0, 1e-7);  // float weights, double values
   const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
   EXPECT_LT(*hi - *lo, 0.5);  // and it spread
 }

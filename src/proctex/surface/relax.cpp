@@ -13,9 +13,11 @@ namespace proctex::surface {
 namespace {
 
 // A point moves by kStep r times its summed force. A force falls linearly from 1 at distance 0
-// to 0 at r; about a hexagonal packing (spacing ~0.54 r) the restoring rate is ~3 / r per unit
-// of displacement, so 0.25 settles in a few passes without overshooting (stable below 0.67).
-constexpr float kStep = 0.25f;
+// to 0 at r. Measured on 20k and 100k points on a sphere: 0.25 oscillates (the largest move
+// stays near 0.2 r for 100 passes); 0.15 settles below 1% of r in about 65 passes with
+// nearest-neighbour distances varying by 4.2% and cell areas by 5.4%; 0.1 settles sooner (50
+// passes) but less evenly (4.7%, 6.2%).
+constexpr float kStep = 0.15f;
 // No point moves more than this fraction of r in one pass (two points born almost on top of
 // each other would otherwise fly apart).
 constexpr float kMaxMove = 0.5f;

@@ -25,6 +25,7 @@ struct RowKernels {
   void (*turing)(const ReactRow&, const TuringConstants&);
   void (*meinhardt)(const ReactRow&, const MeinhardtConstants&);
   void (*gray_scott)(const ReactRow&, const GrayScottConstants&);
+  void (*diffuse_cells)(const DiffuseCells&);
 };
 
 const RowKernels& row_kernels(Isa isa);

@@ -172,10 +172,29 @@ void gray_scott(const ReactRow& r, const GrayScottConstants& k) {
   r.fused ? gray_scott_row<true>(r, k) : gray_scott_row<false>(r, k);
 }
 
+// Cells: one neighbour plane at a time over the span, so the loop over cells vectorises (with
+// gathers where the instruction set has them).
+void diffuse_cells(const DiffuseCells& d) {
+  float* __restrict lap = d.lap;
+  const float* __restrict c = d.mid;
+  const float* __restrict values = d.values;
+  const int n = d.count;
+  for (int i = 0; i < n; ++i) lap[i] = 0.0f;
+  for (int k = 0; k < d.degree; ++k) {
+    const std::uint32_t* __restrict nb = d.nb + static_cast<std::size_t>(k) * d.stride;
+    const float* __restrict w = d.w + static_cast<std::size_t>(k) * d.stride;
+#pragma GCC ivdep
+    for (int i = 0; i < n; ++i) lap[i] += w[i] * (values[nb[i]] - c[i]);
+  }
+  const float rate = d.rate;
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) lap[i] *= rate;
+}
+
 }  // namespace
 
 const RowKernels& kernels() {
-  static const RowKernels table{&diffuse, &turing, &meinhardt, &gray_scott};
+  static const RowKernels table{&diffuse, &turing, &meinhardt, &gray_scott, &diffuse_cells};
   return table;
 }
 

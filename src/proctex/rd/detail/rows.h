@@ -4,6 +4,9 @@
 // diffusion term, then the model's reaction kernel combines the row's values, their diffusion
 // terms and the model's per-cell data into the row's next values. Rows are padded: index -1
 // and `width` are ghost cells that the solver fills from the boundary condition.
+#include <cstddef>
+#include <cstdint>
+
 #include "proctex/rd/grid.h"
 
 namespace proctex::rd::detail {
@@ -47,8 +50,25 @@ struct ReactRow {
   const float* lap[kMaxSpecies] = {};   // [0, width); when not fused
   float* out[kMaxSpecies] = {};         // [0, width)
   const float* cell[2] = {};           // the model's per-cell data for this row, [0, width)
-  int row = 0;                         // the physical row
+  int row = 0;                         // the physical row (0 on a surface)
+  std::size_t first = 0;               // the domain's index of the row's first cell
   float time = 0.0f;                   // simulated time at the start of the step
+};
+
+// The diffusion terms of a span of a surface's cells, from a padded neighbour table (ELL layout:
+// plane k holds every cell's k-th neighbour, unused slots pointing at the cell itself with
+// weight 0): lap[i] = rate * sum_k w_k[i] (C[nb_k[i]] - C[i]), summed in k order whatever the
+// instruction set, so the bits do not depend on it.
+struct DiffuseCells {
+  int count = 0;                      // cells in the span
+  int degree = 0;                     // planes
+  std::size_t stride = 0;             // from plane k to plane k + 1
+  const std::uint32_t* nb = nullptr;  // at the span's first cell (plane 0)
+  const float* w = nullptr;           // likewise
+  const float* values = nullptr;      // C, the whole domain
+  const float* mid = nullptr;         // C at the span's first cell
+  float rate = 0.0f;
+  float* lap = nullptr;               // out: [0, count)
 };
 
 }  // namespace proctex::rd::detail

@@ -1,0 +1,322 @@
+#include "proctex/rd/cell_solver.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <string>
+
+#include "proctex/base/error.h"
+#include "proctex/base/float_mode.h"
+#include "proctex/base/parallel.h"
+#include "proctex/base/transform.h"
+#include "proctex/rd/detail/kernels.h"
+#include "proctex/rd/detail/rows.h"
+
+namespace proctex::rd {
+namespace {
+
+// Cells per chunk: a chunk is one "row" for the reaction kernels, and the unit of parallel work.
+constexpr std::size_t kChunk = 1024;
+// Planes of the padded neighbour table: relaxed cells have 4 to 9 neighbours (6 on average).
+constexpr std::uint32_t kMaxDegree = 10;
+
+// The anisotropy scale of each pair for (ax, ay) along and across the direction field.
+std::vector<float> anisotropy_scale(const surface::CellGraph& g, const std::vector<Vec3f>& dir,
+                                    const Anisotropy& a) {
+  const float p = 1.5f * a.ax - 0.5f * a.ay;
+  const float q = std::max(1.5f * a.ay - 0.5f * a.ax, 0.05f * std::min(a.ax, a.ay));
+  const float pp = std::max(p, 0.05f * std::min(a.ax, a.ay));
+  std::vector<float> scale(g.neighbours.size());
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::uint32_t k = g.offsets[i]; k < g.offsets[i + 1]; ++k) {
+      const std::uint32_t j = g.neighbours[k];
+      Vec3f e = g.sites[j].position - g.sites[i].position;
+      const float ci = [&] {
+        const Vec3f n = g.normals[i];
+        const Vec3f t = normalize(e - n * dot(e, n));
+        const float c = dot(t, dir[i]);
+        return c * c;
+      }();
+      const float cj = [&] {
+        const Vec3f n = g.normals[j];
+        const Vec3f t = normalize(e - n * dot(e, n));
+        const float c = dot(t, dir[j]);
+        return c * c;
+      }();
+      const float c2 = std::clamp(0.5f * (ci + cj), 0.0f, 1.0f);
+      scale[k] = pp * c2 + q * (1.0f - c2);
+    }
+  return scale;
+}
+
+struct Workspace {
+  std::vector<float> lap;
+  std::unique_ptr<RowReaction> reaction;
+};
+
+}  // namespace
+
+namespace detail {
+
+class CellEngine {
+ public:
+  CellEngine(const Model& model, const surface::CellGraph& graph, const SurfaceDiffusion& diffusion,
+             const Grid& initial, const SolverOptions& options)
+      : model_(model), graph_(graph), options_(options), domain_(Domain::cells(graph)),
+        n_(graph.size()), species_(initial.planes.size()) {
+    if (diffusion.weights.size() != graph.neighbours.size())
+      throw UserError("internal: the surface Laplacian needs one weight per neighbour pair");
+    const std::vector<float> rates = model.diffusion();
+    std::vector<float> map_scale;
+    if (!options.diffusion_scale.empty()) {
+      map_scale.resize(graph.neighbours.size());
+      for (std::size_t i = 0; i < n_; ++i)
+        for (std::uint32_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k)
+          map_scale[k] = 0.5f * (options.diffusion_scale[i] + options.diffusion_scale[graph.neighbours[k]]);
+    }
+    // Species whose weights differ only by their rate share one array.
+    for (std::size_t s = 0; s < species_; ++s) {
+      const Anisotropy a = options.anisotropy.empty() || diffusion.direction.empty()
+                               ? Anisotropy{} : options.anisotropy[s];
+      std::size_t found = arrays_.size();
+      for (std::size_t k = 0; k < arrays_.size(); ++k)
+        if (array_anisotropy_[k].ax == a.ax && array_anisotropy_[k].ay == a.ay) found = k;
+      if (found == arrays_.size()) {
+        std::vector<float> w = diffusion.weights;
+        if (a.ax != 1.0f || a.ay != 1.0f) {
+          const std::vector<float> scale = anisotropy_scale(graph, diffusion.direction, a);
+          for (std::size_t k = 0; k < w.size(); ++k) w[k] *= scale[k];
+        }
+        for (std::size_t k = 0; k < map_scale.size(); ++k) w[k] *= map_scale[k];
+        arrays_.push_back(std::move(w));
+        array_anisotropy_.push_back(a);
+      }
+      species_array_.push_back(found);
+      rate_.push_back(rates[s]);
+    }
+    // Gershgorin: the spectral radius of D lap is at most 2 max_i D sum_j w_ij.
+    limit_ = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < species_; ++s) {
+      const std::vector<float>& w = arrays_[species_array_[s]];
+      double row_max = 0.0;
+      for (std::size_t i = 0; i < n_; ++i) {
+        double sum = 0.0;
+        for (std::uint32_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) sum += w[k];
+        row_max = std::max(row_max, sum);
+      }
+      const double spectral = 2.0 * static_cast<double>(rate_[s]) * row_max;
+      if (spectral > 0.0) limit_ = std::min(limit_, 2.0 / spectral);
+    }
+    to_padded_table();
+    current_ = initial.planes;
+    next_ = initial.planes;
+    cell_ = model.cell_data(domain_, options.seed);
+  }
+
+  double limit() const { return limit_; }
+
+  void freeze(std::vector<std::uint8_t> frozen) { frozen_ = std::move(frozen); }
+
+  bool finite() const {
+    std::uint32_t largest = 0;
+    for (const auto& plane : current_)
+      for (float v : plane) largest = std::max(largest, std::bit_cast<std::uint32_t>(v) & 0x7fffffffu);
+    return largest < 0x7f800000u;
+  }
+
+  void store(Grid& grid) const { grid.planes = current_; }
+
+  void advance(float dt, double time) {
+    const std::size_t chunks = (n_ + kChunk - 1) / kChunk;
+    parallel_for_chunks(chunks, 1, options_.threads, [&](std::size_t begin, std::size_t end) {
+      const FlushDenormals flush;
+      std::unique_ptr<Workspace> ws = acquire();
+      for (std::size_t c = begin; c < end; ++c) step_chunk(*ws, c * kChunk, std::min(n_, (c + 1) * kChunk), dt, time);
+      release(std::move(ws));
+    });
+    std::swap(current_, next_);
+  }
+
+ private:
+  void step_chunk(Workspace& ws, std::size_t b, std::size_t e, float dt, double time) {
+    const std::size_t count = e - b;
+    const std::uint32_t* nb = graph_.neighbours.data();
+    ReactRow row;
+    row.width = static_cast<int>(count);
+    row.dt = dt;
+    row.fused = false;
+    row.first = b;
+    row.time = static_cast<float>(time);
+    for (std::size_t c = 0; c < cell_.size() && c < 2; ++c) row.cell[c] = cell_[c].data() + b;
+    const bool overflow = overflow_offsets_[e] != overflow_offsets_[b];
+    for (std::size_t s = 0; s < species_; ++s) {
+      const std::size_t a = species_array_[s];
+      const float* C = current_[s].data();
+      float* lap = ws.lap.data() + s * kChunk;
+      const float rate = rate_[s];
+      DiffuseCells d;
+      d.count = static_cast<int>(count);
+      d.degree = static_cast<int>(degree_);
+      d.stride = n_;
+      d.nb = table_nb_.data() + b;
+      d.w = table_w_[a].data() + b;
+      d.values = C;
+      d.mid = C + b;
+      d.rate = rate;
+      d.lap = lap;
+      kernels_.diffuse_cells(d);
+      if (overflow) {
+        const float* w = arrays_[a].data();
+        for (std::size_t i = b; i < e; ++i)
+          for (std::uint32_t o = overflow_offsets_[i]; o < overflow_offsets_[i + 1]; ++o) {
+            const std::uint32_t k = overflow_[o];
+            lap[i - b] += rate * (w[k] * (C[nb[k]] - C[i]));
+          }
+      }
+      row.mid[s] = C + b;
+      row.up[s] = row.down[s] = row.mid[s];
+      row.lap[s] = lap;
+      row.out[s] = next_[s].data() + b;
+    }
+    ws.reaction->react(row);
+    if (!frozen_.empty())
+      for (std::size_t s = 0; s < species_; ++s)
+        for (std::size_t i = b; i < e; ++i)
+          if (frozen_[i]) next_[s][i] = current_[s][i];
+  }
+
+  // The neighbour lists as a padded table of kMaxDegree planes at most (detail::DiffuseCells);
+  // the rare neighbours past it stay in a small overflow list.
+  void to_padded_table() {
+    std::uint32_t widest = 0;
+    for (std::size_t i = 0; i < n_; ++i) widest = std::max(widest, graph_.offsets[i + 1] - graph_.offsets[i]);
+    degree_ = std::min<std::uint32_t>(widest, kMaxDegree);
+    table_nb_.assign(static_cast<std::size_t>(degree_) * n_, 0);
+    table_w_.assign(arrays_.size(), std::vector<float>(static_cast<std::size_t>(degree_) * n_, 0.0f));
+    overflow_offsets_.assign(n_ + 1, 0);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const std::uint32_t first = graph_.offsets[i], count = graph_.offsets[i + 1] - first;
+      for (std::uint32_t k = 0; k < degree_; ++k) {
+        const std::size_t slot = static_cast<std::size_t>(k) * n_ + i;
+        table_nb_[slot] = k < count ? graph_.neighbours[first + k] : static_cast<std::uint32_t>(i);
+        for (std::size_t a = 0; a < arrays_.size(); ++a) table_w_[a][slot] = k < count ? arrays_[a][first + k] : 0.0f;
+      }
+      for (std::uint32_t k = degree_; k < count; ++k) overflow_.push_back(first + k);
+      overflow_offsets_[i + 1] = static_cast<std::uint32_t>(overflow_.size());
+    }
+  }
+
+  std::unique_ptr<Workspace> acquire() {
+    {
+      std::lock_guard lock(pool_mutex_);
+      if (!pool_.empty()) {
+        auto ws = std::move(pool_.back());
+        pool_.pop_back();
+        return ws;
+      }
+    }
+    auto ws = std::make_unique<Workspace>();
+    ws->lap.assign(species_ * kChunk, 0.0f);
+    ws->reaction = model_.reaction(domain_);
+    return ws;
+  }
+  void release(std::unique_ptr<Workspace> ws) {
+    std::lock_guard lock(pool_mutex_);
+    pool_.push_back(std::move(ws));
+  }
+
+  const Model& model_;
+  const surface::CellGraph& graph_;
+  const SolverOptions& options_;
+  Domain domain_;
+  std::size_t n_, species_;
+  std::vector<std::vector<float>> arrays_;
+  std::vector<Anisotropy> array_anisotropy_;
+  std::vector<std::size_t> species_array_;
+  std::vector<float> rate_;
+  double limit_ = 0.0;
+  std::vector<std::vector<float>> current_, next_, cell_;
+  std::vector<std::uint8_t> frozen_;
+  const RowKernels& kernels_ = row_kernels(active_isa());
+  std::uint32_t degree_ = 0;
+  std::vector<std::uint32_t> table_nb_;            // degree_ planes of n_
+  std::vector<std::vector<float>> table_w_;        // per weight array, likewise
+  std::vector<std::uint32_t> overflow_offsets_, overflow_;  // CSR positions past degree_
+  std::mutex pool_mutex_;
+  std::vector<std::unique_ptr<Workspace>> pool_;
+};
+
+}  // namespace detail
+
+CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& graph,
+                               const SurfaceDiffusion& diffusion, const Grid& initial,
+                               SolverOptions options)
+    : options_(std::move(options)), grid_(initial) {
+  if (initial.planes.size() != model.species().size() || initial.cell_count() != graph.size())
+    throw UserError("internal: the state does not belong to the " + model.name() + " model on these cells");
+  if (!(options_.dt > 0.0f) || !std::isfinite(options_.dt))
+    throw UserError("--dt " + std::to_string(options_.dt) + ": the time step must be a positive number");
+  if (!options_.diffusion_scale.empty() && options_.diffusion_scale.size() != graph.size())
+    throw UserError("internal: the diffusion scale needs one value per cell");
+  for (float s : options_.diffusion_scale)
+    if (!(s > 0.0f) || !std::isfinite(s))
+      throw UserError("the diffusion map's scale must be positive everywhere (got " + std::to_string(s) +
+                      "); give MIN,MAX above 0");
+  for (const Anisotropy& a : options_.anisotropy)
+    if (!(a.ax > 0.0f) || !(a.ay > 0.0f) || !std::isfinite(a.ax) || !std::isfinite(a.ay))
+      throw UserError("--anisotropy: the scales must be positive numbers");
+  if (!options_.anisotropy.empty() && options_.anisotropy.size() != model.species().size())
+    throw UserError("internal: anisotropy needs one entry per species");
+  if (!diffusion.direction.empty() && diffusion.direction.size() != graph.size())
+    throw UserError("internal: the direction field needs one direction per cell");
+  engine_ = std::make_unique<detail::CellEngine>(model, graph, diffusion, initial, options_);
+  plan_ = plan_steps(engine_->limit(), options_);
+}
+
+CellSimulation::~CellSimulation() = default;
+
+void CellSimulation::freeze(std::vector<std::uint8_t> frozen) { engine_->freeze(std::move(frozen)); }
+
+RunReport CellSimulation::advance(int steps) {
+  RunReport report;
+  report.plan = plan_;
+  report.steps = steps;
+  const long long substeps = static_cast<long long>(steps) * plan_.substeps;
+  const long long frame = static_cast<long long>(options_.frame_every) * plan_.substeps;
+  const long long check_every = std::clamp<long long>(substeps / 50, 64, 4096);
+  const auto start = std::chrono::steady_clock::now();
+  auto fail = [&](long long done) {
+    throw UserError("the simulation blew up (non-finite values) before step " +
+                    std::to_string(steps_done_ + done / plan_.substeps + 1) +
+                    ": the reaction is too fast for this --dt; give a smaller --dt");
+  };
+  for (long long done = 0; done < substeps;) {
+    const long long absolute = substeps_done_ + done;
+    engine_->advance(plan_.dt, static_cast<double>(absolute) * static_cast<double>(plan_.dt));
+    ++done;
+    if (done % check_every == 0 || done == substeps) {
+      if (!engine_->finite()) fail(done);
+      if (options_.on_progress) options_.on_progress(static_cast<int>(done / plan_.substeps), steps);
+    }
+    if (frame > 0 && (substeps_done_ + done) % frame == 0 && options_.on_frame) {
+      if (!engine_->finite()) fail(done);
+      engine_->store(grid_);
+      options_.on_frame(static_cast<int>((substeps_done_ + done) / plan_.substeps), grid_);
+    }
+  }
+  substeps_done_ += substeps;
+  steps_done_ += steps;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.cell_updates = static_cast<double>(substeps) * static_cast<double>(grid_.cell_count());
+  return report;
+}
+
+const Grid& CellSimulation::state() {
+  engine_->store(grid_);
+  return grid_;
+}
+
+}  // namespace proctex::rd

@@ -1,5 +1,6 @@
-// proctex info TEX.ptl [--json]: what a texture reads (inputs), writes (outputs) and takes
-// (uniforms, with types and defaults).
+// proctex info TEX.ptl [--json]: what a texture reads (inputs: the built-in ones, then its
+// surface fields), writes (outputs) and takes (uniforms, with types and defaults).
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -19,6 +20,7 @@ struct InfoArgs {
   bool json = false;
 };
 
+// The built-in inputs in their table's order, then the surface fields in declaration order.
 std::vector<std::string> input_names(const ir::Program& program) {
   std::vector<std::string> names;
   for (const ir::InputInfo& known : ir::known_inputs())
@@ -27,6 +29,7 @@ std::vector<std::string> input_names(const ir::Program& program) {
         names.emplace_back(known.name);
         break;
       }
+  for (const ir::FieldBinding& field : program.fields) names.push_back(field.name);
   return names;
 }
 
@@ -37,6 +40,7 @@ void print_info(const InfoArgs& a) {
     nlohmann::json info;
     info["file"] = a.path;
     info["inputs"] = input_names(program);
+    info["fields"] = texture->field_inputs();  // the inputs a caller supplies by name
     info["outputs"] = nlohmann::json::array();
     for (const ir::Output& output : program.outputs)
       info["outputs"].push_back({{"name", output.name},
@@ -60,7 +64,11 @@ void print_info(const InfoArgs& a) {
   }
   std::printf("%s\n", a.path.c_str());
   std::string inputs;
-  for (const std::string& name : input_names(program)) inputs += (inputs.empty() ? "" : ", ") + name;
+  const std::vector<std::string> fields = texture->field_inputs();
+  for (const std::string& name : input_names(program)) {
+    inputs += (inputs.empty() ? "" : ", ") + name;
+    if (std::find(fields.begin(), fields.end(), name) != fields.end()) inputs += " (surface field)";
+  }
   std::printf("  inputs:   %s\n", inputs.empty() ? "none" : inputs.c_str());
   for (const ir::Output& output : program.outputs)
     std::printf("  output:   %s (%s, %zu components)\n", output.name.c_str(),

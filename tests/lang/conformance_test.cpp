@@ -77,6 +77,9 @@ struct Spec {
   int runtime_error_line = 0;
   std::optional<std::uint64_t> max_iterations;
   std::optional<float> time;
+  // `field: NAME=V...`: a surface field's value at each `at` point (one value: at every point).
+  std::vector<texture::PointField> fields;
+  std::vector<int> field_lines;
   int annotations = 0;
   std::vector<std::string> problems;  // malformed annotations and inconsistent combinations
 
@@ -150,7 +153,7 @@ std::optional<ExpectedDiagnostic> parse_diagnostic(std::string_view text, Severi
 constexpr std::string_view kKeywords[] = {
     "expect runtime error", "expect every pixel", "expect warning", "expect error",
     "expect pixel", "expect",
-    "max-iterations", "tolerance", "bake", "time", "set", "at"};
+    "max-iterations", "tolerance", "field", "bake", "time", "set", "at"};
 
 Spec parse_spec(std::string_view source) {
   Spec spec;
@@ -278,6 +281,31 @@ Spec parse_spec(std::string_view source) {
         continue;
       }
       spec.max_iterations = *n;
+    } else if (keyword == "field") {
+      const std::size_t equals = value.find('=');
+      const std::string name = equals == std::string::npos ? "" : trim(value.substr(0, equals));
+      std::vector<float> values;
+      if (!name.empty()) {
+        std::istringstream in(value.substr(equals + 1));
+        std::string word;
+        while (in >> word) {
+          char* end = nullptr;
+          const float v = std::strtof(word.c_str(), &end);
+          if (end == word.c_str() || *end != '\0') {
+            values.clear();
+            break;
+          }
+          values.push_back(v);
+        }
+      }
+      if (values.empty()) {
+        problem("'field' needs NAME=VALUE... (one value, or one per 'at' point)");
+        continue;
+      }
+      for (const texture::PointField& f : spec.fields)
+        if (f.name == name) problem("a second 'field' " + name);
+      spec.fields.push_back({name, std::move(values)});
+      spec.field_lines.push_back(line_no);
     } else if (keyword == "time") {
       auto v = numbers(value, 1);
       if (!v) {
@@ -315,9 +343,19 @@ Spec parse_spec(std::string_view source) {
   if (!evaluates && spec.diagnostics.empty() && spec.annotations > 0)
     spec.problems.push_back("the annotations check nothing (no expect, expect pixel, expect error, "
                             "expect warning or expect runtime error)");
+  if (!spec.fields.empty() && (spec.expects_errors() || spec.bake))
+    spec.problems.push_back("'field' applies to 'at' points only (not to bakes or error files)");
   if ((spec.runtime_error || !spec.expect.empty()) && spec.at.empty()) {
     spec.at.push_back({0.0f, 0.0f, 0.0f});  // the default point
     spec.at_lines.push_back(0);
+  }
+  for (std::size_t k = 0; k < spec.fields.size(); ++k) {
+    std::vector<float>& values = spec.fields[k].values;
+    if (values.size() == 1 && spec.at.size() > 1) values.assign(spec.at.size(), values[0]);
+    if (values.size() != spec.at.size())
+      spec.problems.push_back("line " + std::to_string(spec.field_lines[k]) + ": field '" +
+                              spec.fields[k].name + "' has " + std::to_string(values.size()) +
+                              " values for " + std::to_string(spec.at.size()) + " 'at' points");
   }
   return spec;
 }
@@ -425,10 +463,15 @@ vm::ParameterValues parameters_for(const texture::Texture& tex, const Spec& spec
   return values;
 }
 
-texture::PointOptions point_options(const Spec& spec, bool reference) {
+// Options for evaluating spec.at, or only spec.at[*only] (whose field values it picks out).
+texture::PointOptions point_options(const Spec& spec, bool reference,
+                                    std::optional<std::size_t> only = std::nullopt) {
   texture::PointOptions o;
   o.threads = 1;
   o.reference = reference;
+  o.fields = spec.fields;
+  if (only)
+    for (texture::PointField& field : o.fields) field.values = {field.values[*only]};
   if (spec.time) o.time = *spec.time;
   if (spec.max_iterations) o.max_iterations = *spec.max_iterations;
   return o;
@@ -512,7 +555,7 @@ std::vector<Rgba> evaluate_everywhere(const std::string& where, const texture::T
     // Each point alone in its batch: the other lanes must not influence it.
     for (std::size_t k = 0; k < spec.at.size(); ++k) {
       const std::vector<Rgba> alone =
-          texture::evaluate_points(tex, values, {spec.at[k]}, point_options(spec, false));
+          texture::evaluate_points(tex, values, {spec.at[k]}, point_options(spec, false, k));
       if (!same_bits(alone[0], reference[k]))
         ADD_FAILURE() << where << ":" << spec.at_lines[k] << ": at point " << k << " evaluated alone the "
                       << name << " executor gives " << rgba_text(alone[0]) << ", in the batch "
@@ -732,7 +775,7 @@ TEST(ConformanceSuite, ParsesAnnotations) {
   const Spec s = parse_spec(
       "void main() { gl_FragColor = vec4(1.0); }\n"
       "// at: 1 2 3\n// expect: 1 1 1 1\n// at:4 5 6\n// expect: 0.5 nan inf -1e-3\n"
-      "// tolerance: 1e-3\n// set: A=1,2\n// time: 2.5\n// max-iterations: 10\n"
+      "// tolerance: 1e-3\n// set: A=1,2\n// time: 2.5\n// max-iterations: 10\n// field: b=0.5 -1\n"
       "// bake: 4x2\n// expect pixel: 3 1 0 0 0 1\n"
       "// expect warning: 3:4: unused\n// expect error: no main\n");
   EXPECT_EQ(s.at.size(), 2u);
@@ -742,6 +785,9 @@ TEST(ConformanceSuite, ParsesAnnotations) {
   EXPECT_EQ(s.settings, std::vector<std::string>{"A=1,2"});
   EXPECT_EQ(s.time, 2.5f);
   EXPECT_EQ(s.max_iterations, 10u);
+  ASSERT_EQ(s.fields.size(), 1u);
+  EXPECT_EQ(s.fields[0].name, "b");
+  EXPECT_EQ(s.fields[0].values, (std::vector<float>{0.5f, -1.0f}));
   ASSERT_TRUE(s.bake);
   EXPECT_EQ((*s.bake)[0], 4);
   EXPECT_EQ((*s.bake)[1], 2);
@@ -775,9 +821,16 @@ TEST(ConformanceSuite, RejectsMalformedAnnotations) {
       "// tolerance: 1e-3\n",                                // checks nothing
       "// max-iterations: -3\n// expect: 0 0 0 0\n",         // not positive
       "// expect runtime error: loop\n// expect: 0 0 0 0\n", // both
+      "// field: b\n// expect: 0 0 0 0\n",                 // no value
+      "// field: b=x\n// expect: 0 0 0 0\n",               // not a number
+      "// field: b=1 2\n// expect: 0 0 0 0\n",             // two values for one point
+      "// field: b=1\n// bake: 2x2\n// expect every pixel: 0 0 0 1\n",  // fields on a bake
   };
   for (const char* text : bad) EXPECT_FALSE(parse_spec(text).problems.empty()) << text;
   EXPECT_TRUE(parse_spec("// expect: 0 0 0 0\n").problems.empty());
+  EXPECT_TRUE(parse_spec("// at: 0 0 0\n// at: 1 1 1\n// expect: 0 0 0 0\n// expect: 0 0 0 0\n"
+                         "// field: b=1\n// field: a=1 2\n")
+                  .problems.empty());
   EXPECT_TRUE(parse_spec("// bake: 2x2\n// expect every pixel: 0 0 0 1\n").problems.empty());
   EXPECT_TRUE(parse_spec("// expect error: 1:2: x\n").problems.empty());
   EXPECT_TRUE(parse_spec("// a comment at: the end\n// expect: 1 1 1 1").problems.empty());

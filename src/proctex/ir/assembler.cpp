@@ -121,6 +121,7 @@ class Assembler {
     const std::string_view word = tokens[0].text;
     if (word == "source") return parse_source(tokens);
     if (word == "input") return parse_input(tokens);
+    if (word == "field") return parse_field(tokens);
     if (word == "param") return parse_param(tokens);
     if (word == "output") return parse_output(tokens);
     if (word == "discard" && tokens.size() == 2 && tokens[1].text.starts_with('%')) {
@@ -162,6 +163,23 @@ class Assembler {
                                             std::string(component) + "'");
     program_.inputs.push_back(
         {std::string(info->name), static_cast<int>(index), reg(tokens[1], Type::Float)});
+  }
+
+  void parse_field(const std::vector<Token>& tokens) {
+    if (tokens.size() != 3) throw LineError(tokens[0].column, "expected: field %REG NAME");
+    const std::string_view name = tokens[2].text;
+    if (find_input(name))
+      throw LineError(tokens[2].column, "'" + std::string(name) +
+                                            "' is a built-in input; bind it with: input %REG " +
+                                            std::string(name) + ".x");
+    if (!valid_field_name(name))
+      throw LineError(tokens[2].column, "bad field name '" + std::string(name) + "'");
+    for (const FieldBinding& field : program_.fields)
+      if (field.name == name) throw LineError(tokens[2].column, "field '" + std::string(name) + "' bound twice");
+    const Reg r = reg(tokens[1], Type::Float);
+    if (program_.regs[r].type != Type::Float)
+      throw LineError(tokens[1].column, "field '" + std::string(name) + "' needs a float register (%N:f)");
+    program_.fields.push_back({std::string(name), r});
   }
 
   void parse_param(const std::vector<Token>& tokens) {

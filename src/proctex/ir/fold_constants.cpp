@@ -11,8 +11,9 @@ std::vector<int> count_writes(const Program& program) {
   std::vector<int> writes(program.regs.size(), 0);
   for (const Instruction& in : program.code)
     for (Reg reg : in.dst) ++writes[reg];
-  // Inputs and parameters are written by the executor before the first instruction.
+  // Inputs, fields and parameters are written by the executor before the first instruction.
   for (const InputBinding& input : program.inputs) writes[input.reg] += 2;
+  for (const FieldBinding& field : program.fields) writes[field.reg] += 2;
   for (const Parameter& param : program.params)
     for (Reg reg : param.regs) writes[reg] += 2;
   return writes;

@@ -90,6 +90,25 @@ TEST(IrPasses, MarksUniformAndVarying) {
   EXPECT_FALSE(p.regs[acc].uniform);
 }
 
+// A surface field is varying and written by the executor: never folded, never dropped, even
+// when nothing reads it.
+TEST(IrPasses, KeepsSurfaceFieldsVarying) {
+  Program p;
+  const Reg b = p.add_register(Type::Float), unused = p.add_register(Type::Float);
+  const Reg one = p.add_register(Type::Float), out = p.add_register(Type::Float);
+  p.fields.push_back({"b", b});
+  p.fields.push_back({"unused", unused});
+  p.emit(Op::Const, {one}, {}, float_bits(1.0f));
+  p.emit(Op::FAdd, {out}, {b, one});
+  p.outputs.push_back({"o", OutputRole::Opacity, {out}});
+  optimize(p, tiny_evaluator);
+  ASSERT_EQ(p.fields.size(), 2u);
+  EXPECT_FALSE(p.regs[b].uniform);
+  EXPECT_FALSE(p.regs[unused].uniform);
+  EXPECT_FALSE(p.regs[out].uniform);
+  EXPECT_NE(print(p).find("fadd %0, %2"), std::string::npos) << print(p);
+}
+
 TEST(IrPasses, VaryingNoiseConfigurationIsAnError) {
   Program p;
   const Reg px = p.add_register(Type::Float), seed = p.add_register(Type::Int);

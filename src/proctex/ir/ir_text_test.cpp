@@ -67,6 +67,32 @@ TEST(IrText, ShowsTypesConstantsAndLocations) {
   EXPECT_NE(text.find("br_none %3, L0"), std::string::npos) << text;
 }
 
+TEST(IrText, SurfaceFieldsRoundTrip) {
+  Program p;
+  const Reg px = p.add_register(Type::Float, "P.x");
+  const Reg b = p.add_register(Type::Float, "b");
+  const Reg out = p.add_register(Type::Float);
+  p.inputs.push_back({"P", 0, px});
+  p.fields.push_back({"b", b});
+  p.fields.push_back({"chemical_2", px + 3});
+  p.add_register(Type::Float);
+  p.emit(Op::FMul, {out}, {px, b}, 0, {3, 9});
+  p.outputs.push_back({"o", OutputRole::Opacity, {out}});
+  p.outputs.push_back({"c", OutputRole::Other, {px + 3}});
+  ASSERT_TRUE(verify(p).empty()) << format_diagnostics(verify(p), "x", "");
+  const std::string text = print(p);
+  EXPECT_NE(text.find("input %0:f P.x\nfield %1:f b\nfield %3:f chemical_2\n"), std::string::npos)
+      << text;
+  const AssembleOutput assembled = assemble(text);
+  ASSERT_TRUE(assembled.program) << format_diagnostics(assembled.diagnostics, "ir", text);
+  EXPECT_EQ(print(*assembled.program), text);
+  ASSERT_EQ(assembled.program->fields.size(), 2u);
+  EXPECT_EQ(assembled.program->fields[0].name, "b");
+  EXPECT_EQ(assembled.program->fields[0].reg, b);
+  EXPECT_EQ(assembled.program->fields[1].name, "chemical_2");
+  EXPECT_TRUE(verify(*assembled.program).empty());
+}
+
 TEST(IrText, ConstantsRoundTrip) {
   for (float value : {0.1f, -0.0f, 1e-38f, 3.4e38f, 1.0f / 3.0f}) {
     const std::string text = constant_text(Type::Float, float_bits(value));
@@ -97,6 +123,11 @@ TEST(IrText, ErrorsNameLineAndColumn) {
   expect_error("%0:f = mov %1\n", 1, 12, "register %1 has no type");
   expect_error("%0:f = const 1 @x\n", 1, 16, "bad location");
   expect_error("L1:\nL1:\n", 2, 1, "defined twice");
+  expect_error("field %0 P\n", 1, 10, "'P' is a built-in input");
+  expect_error("field %0 2b\n", 1, 10, "bad field name '2b'");
+  expect_error("field %0 b\nfield %1 b\n", 2, 10, "field 'b' bound twice");
+  expect_error("field %0:i b\n", 1, 7, "needs a float register");
+  expect_error("field %0\n", 1, 1, "expected: field %REG NAME");
 }
 
 TEST(IrText, ReportsEveryBadLine) {
@@ -116,6 +147,21 @@ TEST(IrVerify, CatchesTypeAndCountErrors) {
   EXPECT_NE(errors[0].message.find("must be float, but %1 is int"), std::string::npos) << errors[0].message;
   EXPECT_NE(errors[1].message.find("takes 1 destination(s) and 2 source(s)"), std::string::npos);
   EXPECT_NE(errors[2].message.find("label L3 is not defined"), std::string::npos);
+}
+
+TEST(IrVerify, ChecksSurfaceFields) {
+  Program p;
+  const Reg f = p.add_register(Type::Float);
+  const Reg i = p.add_register(Type::Int);
+  p.fields.push_back({"b", f});
+  p.fields.push_back({"b", f});
+  p.fields.push_back({"N", f});
+  p.fields.push_back({"k", i});
+  const std::vector<Diagnostic> errors = verify(p);
+  ASSERT_EQ(errors.size(), 3u) << format_diagnostics(errors, "x", "");
+  EXPECT_NE(errors[0].message.find("field 'b' is bound twice"), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[1].message.find("bad surface field name 'N'"), std::string::npos) << errors[1].message;
+  EXPECT_NE(errors[2].message.find("field k must be float"), std::string::npos) << errors[2].message;
 }
 
 }  // namespace

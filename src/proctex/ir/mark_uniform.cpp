@@ -12,6 +12,7 @@ void mark_uniform(Program& program) {
     const InputInfo* info = find_input(input.name);
     if (!info || info->varying) program.regs[input.reg].uniform = false;
   }
+  for (const FieldBinding& field : program.fields) program.regs[field.reg].uniform = false;
   // Registers only become varying, so this reaches a fixed point; registers written in a loop
   // may need several sweeps (a value read before the instruction that makes it varying).
   for (bool changed = true; changed;) {

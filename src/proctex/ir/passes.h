@@ -30,7 +30,7 @@ int remove_dead_code(Program& program);
 
 // Sets RegisterInfo::uniform: a register is uniform when every instruction that writes it reads
 // only uniform registers (parameters, constants, uniform inputs such as time). Varying inputs,
-// and everything computed from them, are varying.
+// surface fields, and everything computed from them, are varying.
 void mark_uniform(Program& program);
 
 // After mark_uniform: the configuration operands of noise calls (seed, octaves, lacunarity, ...,

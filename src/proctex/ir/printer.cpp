@@ -201,6 +201,8 @@ std::string print(const Program& program) {
     const char component[2] = {"xyzw"[input.component & 3], 0};
     append(out, {"input ", writer.typed(input.reg), " ", input.name, ".", component, "\n"});
   }
+  for (const FieldBinding& field : program.fields)
+    append(out, {"field ", writer.typed(field.reg), " ", field.name, "\n"});
   for (const Parameter& param : program.params) {
     append(out, {"param ", param.type, " ", param.name});
     for (Reg reg : param.regs) append(out, {" ", writer.typed(reg)});

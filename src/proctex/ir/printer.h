@@ -4,6 +4,7 @@
 //   ; proctex IR
 //   source "brick.ptl"
 //   input %0:f P.x
+//   field %2:f b
 //   param vec2 BrickSize %3:F %4:F = 0.3 0.15
 //   output color gl_FragColor %20:f %21:f %22:f %23:F
 //   discard %30:b
@@ -16,7 +17,8 @@
 //     loop_tick #0                  @7:3
 //
 // A register's first mention carries its type letter (f float, i int, b bool), upper-case when
-// the register is uniform. Output roles: color, normal, opacity, other.
+// the register is uniform. Output roles: color, normal, opacity, other. A `field` line is a
+// surface field (FieldBinding): a float input the caller supplies by name.
 #include <string>
 
 #include "proctex/ir/program.h"

@@ -47,6 +47,14 @@ const InputInfo* find_input(std::string_view name) {
   return nullptr;
 }
 
+bool valid_field_name(std::string_view name) {
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (name.empty() || !letter(name[0]) || find_input(name)) return false;
+  for (char c : name)
+    if (!letter(c) && !(c >= '0' && c <= '9')) return false;
+  return true;
+}
+
 Reg Program::add_register(Type type, std::string name) {
   regs.push_back(RegisterInfo{type, false, std::move(name)});
   return static_cast<Reg>(regs.size() - 1);

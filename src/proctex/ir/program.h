@@ -19,8 +19,8 @@
 //   iteration increments it and stops the whole evaluation with an error naming the
 //   instruction's source line when the counter passes the executor's iteration budget.
 //
-// Tables. Inputs and parameters are registers that the executor fills before the first
-// instruction; outputs are registers it reads after the last. A program may declare a discard
+// Tables. Inputs, surface fields and parameters are registers that the executor fills before
+// the first instruction; outputs are registers it reads after the last. A program may declare a discard
 // register: lanes where it is true at the end are "discarded" (transparent; colour 0, opacity 0).
 #include <array>
 #include <cstdint>
@@ -107,6 +107,18 @@ struct InputBinding {
   Reg reg = 0;
 };
 
+// A surface field: a float input that is not one of known_inputs(), supplied by the caller per
+// lane under its name (vm::ShadingBatch::fields), e.g. a reaction-diffusion chemical stored at
+// a mesh's cells. Always varying; a field the caller does not supply reads 0.
+struct FieldBinding {
+  std::string name;  // an identifier, not one of known_inputs()
+  Reg reg = 0;
+};
+
+// Whether `name` can name a surface field: an identifier ([A-Za-z_][A-Za-z0-9_]*) that is not a
+// built-in input. (The language also refuses the reserved prefix gl_.)
+bool valid_field_name(std::string_view name);
+
 struct Parameter {
   std::string name;
   std::string type;               // the PTL type as written: "float", "vec3", "int", ...
@@ -133,6 +145,7 @@ struct Program {
   std::vector<RegisterInfo> regs;
   std::vector<Instruction> code;
   std::vector<InputBinding> inputs;
+  std::vector<FieldBinding> fields;  // in declaration order
   std::vector<Parameter> params;
   std::vector<Output> outputs;
   std::vector<NoiseSite> noise_sites;

@@ -68,6 +68,14 @@ class Verifier {
         error({}, "input '" + input.name + "' has no component " + std::to_string(input.component));
       check_reg(input.reg, Type::Float, "input " + input.name, {}, nullptr);
     }
+    for (std::size_t i = 0; i < program_.fields.size(); ++i) {
+      const FieldBinding& field = program_.fields[i];
+      if (!valid_field_name(field.name))
+        error({}, "bad surface field name '" + field.name + "' (an identifier, not a built-in input)");
+      for (std::size_t j = 0; j < i; ++j)
+        if (program_.fields[j].name == field.name) error({}, "field '" + field.name + "' is bound twice");
+      check_reg(field.reg, Type::Float, "field " + field.name, {}, nullptr);
+    }
     for (const Parameter& param : program_.params) {
       if (param.defaults.size() != param.regs.size())
         error(param.loc, "parameter '" + param.name + "' has " + std::to_string(param.regs.size()) +

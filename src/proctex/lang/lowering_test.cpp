@@ -107,6 +107,19 @@ TEST(Lowering, OutputRolesAndInputs) {
   EXPECT_EQ(p.inputs[3].name, "N");
 }
 
+TEST(Lowering, SurfaceFields) {
+  const ir::Program p = compile_ok(
+      "in float b;\nvarying float a, unused;\nin vec3 P;\n"
+      "void main() { gl_FragColor = vec4(a, b, P.x, 1.0); }");
+  ASSERT_EQ(p.fields.size(), 3u);  // every declared field, read or not
+  EXPECT_EQ(p.fields[0].name, "b");
+  EXPECT_EQ(p.fields[1].name, "a");
+  EXPECT_EQ(p.fields[2].name, "unused");
+  ASSERT_EQ(p.inputs.size(), 3u);  // P only
+  const std::string line = "\nfield %" + std::to_string(p.fields[0].reg) + ":f b\n";
+  EXPECT_NE(ir::print(p).find(line), std::string::npos) << ir::print(p);
+}
+
 TEST(Lowering, LoopsAndDiscard) {
   const ir::Program p = compile_ok(
       "varying vec3 P;\nvoid main() {\n  float s = 0.0;\n  for (int i = 0; i < 4; i++) {\n"

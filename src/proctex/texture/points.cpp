@@ -1,5 +1,8 @@
 #include "proctex/texture/points.h"
 
+#include <string>
+
+#include "proctex/base/error.h"
 #include "proctex/base/parallel.h"
 #include "proctex/texture/evaluator.h"
 
@@ -9,6 +12,15 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
                                                   const vm::ParameterValues& parameters,
                                                   const std::vector<std::array<float, 3>>& points,
                                                   const PointOptions& options) {
+  for (std::size_t i = 0; i < options.fields.size(); ++i) {
+    const PointField& field = options.fields[i];
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.fields[j].name == field.name)
+        throw UserError("surface field '" + field.name + "' is given twice");
+    if (field.values.size() != points.size())
+      throw UserError("surface field '" + field.name + "' needs " + std::to_string(points.size()) +
+                      " values (one per point), got " + std::to_string(field.values.size()));
+  }
   std::vector<std::array<float, 4>> colors(points.size());
   EvaluatorOptions evaluator_options;
   evaluator_options.max_iterations = options.max_iterations;
@@ -36,6 +48,10 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
     batch.P[2] = z;
     batch.uv[0] = x;
     batch.uv[1] = y;
+    std::vector<vm::FieldInput> fields;
+    for (const PointField& field : options.fields)
+      fields.push_back({field.name, field.values.data() + begin});
+    batch.fields = fields;
     vm::OutputBatch out;
     for (int c = 0; c < 4; ++c) out.color[c] = rgba[c];
     out.opacity = opacity;

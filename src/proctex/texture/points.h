@@ -1,8 +1,10 @@
 #pragma once
 // Evaluating a texture at a list of points (`proctex bake --points`): P = the point, Pref = P,
-// uv = (x, y), N = (0, 0, 1). There are no pixel quads, so derivatives are 0.
+// uv = (x, y), N = (0, 0, 1), surface fields as PointOptions::fields gives them. There are no
+// pixel quads, so derivatives are 0.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "proctex/texture/texture.h"
@@ -10,11 +12,20 @@
 
 namespace proctex::texture {
 
+// A surface field's value at each point: values[i] at points[i].
+struct PointField {
+  std::string name;
+  std::vector<float> values;
+};
+
 struct PointOptions {
   int threads = 0;
   float time = 0.0f;
   std::uint64_t max_iterations = 1'000'000;
   bool reference = false;
+  // Surface fields by name (Texture::field_inputs()); a field of the texture not listed reads 0,
+  // one the texture lacks is ignored. Each needs one value per point (else UserError).
+  std::vector<PointField> fields;
 };
 
 // RGBA per point (alpha times opacity, as bake()).

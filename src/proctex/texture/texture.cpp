@@ -42,6 +42,12 @@ Texture::Texture(ir::Program program, std::string file_name)
       executable_(std::make_shared<const vm::Executable>(program_)),
       file_name_(std::move(file_name)) {}
 
+std::vector<std::string> Texture::field_inputs() const {
+  std::vector<std::string> names;
+  for (const ir::FieldBinding& field : program_.fields) names.push_back(field.name);
+  return names;
+}
+
 CompileResult Texture::compile(std::string_view source, std::string_view file_name,
                                const CompileOptions& options) {
   lang::CompileOutput output = lang::compile(source, file_name);

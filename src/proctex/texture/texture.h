@@ -45,6 +45,10 @@ class Texture {
   const ir::Program& program() const { return program_; }
   const vm::Executable& executable() const { return *executable_; }
   const std::string& file_name() const { return file_name_; }
+  // The names of the texture's surface fields (`in float b;` where b is not a built-in input),
+  // in declaration order: what a caller supplies per point through vm::ShadingBatch::fields
+  // (a field it does not supply reads 0).
+  std::vector<std::string> field_inputs() const;
 
   Texture(ir::Program program, std::string file_name);
 

@@ -16,6 +16,7 @@ if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME vm_test
     SOURCES vm_ops_test.cpp
       vm_exec_test.cpp
+      vm_fields_test.cpp
       vm_noise_test.cpp
       vm_random_test.cpp
     LIBS proctex::vm)

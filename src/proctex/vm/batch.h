@@ -15,6 +15,14 @@ namespace proctex::vm {
 inline constexpr std::size_t kBatchLanes = 256;
 static_assert(kBatchLanes % 4 == 0);
 
+// A surface field: a texture's float input that is not a built-in one (`in float b;`), which
+// the caller supplies by name, e.g. the renderer's lookup of a reaction-diffusion chemical
+// stored at a mesh's cells. values[i] is the field on lane i of the batch.
+struct FieldInput {
+  std::string_view name;
+  const float* values = nullptr;
+};
+
 // Per-lane shading inputs. A null array stands for its default on every lane:
 // P = 0, N = (0, 0, 1), uv = 0, Pref = P, I = (0, 0, -1), C = 0, Cd = (1, 1, 1, 1).
 struct ShadingBatch {
@@ -35,6 +43,12 @@ struct ShadingBatch {
   // The uniform input `tile`: the P-space size of one period for tileable bakes; 0 when the
   // output need not tile.
   float tile[2] = {0.0f, 0.0f};
+  // Surface fields, matched by name to the program's (ir::Program::fields) at each run: a few
+  // string compares per batch, not per lane. A field the program declares that is not here, or
+  // whose values are null, reads 0 on every lane; fields the program does not declare are
+  // ignored, so one list can serve several textures. A name given twice is
+  // std::invalid_argument. Pointers and names must stay valid during the run.
+  std::span<const FieldInput> fields;
 };
 
 // An output other than colour, normal and opacity, asked for by name. planes[c] receives

@@ -28,6 +28,7 @@ struct BatchExecutor::State {
   std::vector<Bits> plane_storage;
   Bits* planes = nullptr;        // plane_count planes of kBatchLanes, 64-byte aligned
   std::vector<Bits> slots;       // per register: its value when it is uniform
+  std::vector<const float*> field_arrays;  // per field slot: this run's values, or null
   // Per operand of the decoded code, for Lane instructions: the slot (uniform instruction) or
   // the plane (varying instruction) it reads or writes.
   std::vector<Bits*> operand;
@@ -118,6 +119,14 @@ void BatchExecutor::State::load(const ShadingBatch& batch, std::size_t offset) {
     } else {
       const float v = detail::input_default(batch, input.source, input.component);
       detail::fill_plane(plane(input.reg), std::bit_cast<Bits>(v), n);
+    }
+  }
+  for (std::size_t k = 0; k < d->fields.size(); ++k) {
+    const ir::Reg r = d->fields[k].reg;  // always varying: it has a plane
+    if (const float* values = field_arrays[k]) {
+      std::memcpy(plane(r), values + offset, n * sizeof(float));
+    } else {
+      detail::fill_plane(plane(r), 0, n);
     }
   }
   std::fill(loop_counters.begin(), loop_counters.end(), 0);
@@ -325,6 +334,7 @@ void BatchExecutor::run(const ShadingBatch& batch, const OutputBatch& out) {
   detail::check_batch(batch);
   const std::vector<const ir::Output*> named = detail::named_outputs(s.executable, out);
   s.quads = batch.quads;
+  detail::resolve_fields(*s.d, batch, s.field_arrays);
   for (std::size_t offset = 0; offset < batch.count; offset += kBatchLanes) {
     s.n = std::min(kBatchLanes, batch.count - offset);
     s.load(batch, offset);

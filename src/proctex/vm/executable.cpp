@@ -114,6 +114,13 @@ void check_tables(const ir::Program& p) {
       malformed("input " + input.name + " has no component " + std::to_string(input.component));
     check(input.reg, "input " + input.name);
   }
+  for (std::size_t i = 0; i < p.fields.size(); ++i) {
+    const ir::FieldBinding& field = p.fields[i];
+    if (!ir::valid_field_name(field.name)) malformed("bad field name '" + field.name + "'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (p.fields[j].name == field.name) malformed("field " + field.name + " bound twice");
+    check(field.reg, "field " + field.name);
+  }
   for (const ir::Parameter& param : p.params) {
     if (param.defaults.size() != param.regs.size())
       malformed("parameter " + param.name + ": defaults and registers differ in number");
@@ -217,11 +224,13 @@ std::shared_ptr<const Decoded> decode(ir::Program program) {
     if (!in.uniform) mark_plane_reads(*d, in, needs_plane);
   std::vector<ir::Reg> loaded = d->zero_at_start;
   for (const ir::InputBinding& input : p.inputs) loaded.push_back(input.reg);
+  for (const ir::FieldBinding& field : p.fields) loaded.push_back(field.reg);
   for (const ir::Parameter& param : p.params) loaded.insert(loaded.end(), param.regs.begin(), param.regs.end());
   d->plane = detail::assign_planes(p, label_pc, needs_plane, loaded, &d->plane_count);
 
   for (const ir::InputBinding& input : p.inputs)
     d->inputs.push_back({input.reg, input_source(input.name), input.component});
+  for (const ir::FieldBinding& field : p.fields) d->fields.push_back({field.reg, field.name});
   for (const ir::Output& output : p.outputs) {
     if (output.role == ir::OutputRole::Color && d->color.empty()) d->color = output.regs;
     if (output.role == ir::OutputRole::Normal && d->normal.empty()) d->normal = output.regs;

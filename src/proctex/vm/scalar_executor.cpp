@@ -23,6 +23,7 @@ struct ScalarExecutor::State {
   ExecOptions options;
   std::size_t lanes = 1;     // 1, or 4 for a quad
   std::vector<Bits> regs;    // register r, lane l at r * 4 + l
+  std::vector<const float*> field_arrays;  // per field slot: this run's values, or null
   std::vector<std::uint64_t> loop_counters;
   detail::NoiseCache noise_cache;
   std::vector<Bits> bits;    // scratch: one lane's sources
@@ -62,6 +63,11 @@ void ScalarExecutor::State::load(const ShadingBatch& batch, std::size_t first) {
       const float v = detail::input_value(batch, input.source, input.component, first + l);
       reg(input.reg, l) = std::bit_cast<Bits>(v);
     }
+  }
+  for (std::size_t k = 0; k < d->fields.size(); ++k) {
+    const float* values = field_arrays[k];
+    for (std::size_t l = 0; l < lanes; ++l)
+      reg(d->fields[k].reg, l) = values ? std::bit_cast<Bits>(values[first + l]) : 0;
   }
   std::fill(loop_counters.begin(), loop_counters.end(), 0);
 }
@@ -157,6 +163,7 @@ void ScalarExecutor::run(const ShadingBatch& batch, const OutputBatch& out) {
   detail::check_batch(batch);
   const std::vector<const ir::Output*> named = detail::named_outputs(s.executable, out);
   s.lanes = batch.quads ? 4 : 1;
+  detail::resolve_fields(*s.d, batch, s.field_arrays);
   for (std::size_t first = 0; first < batch.count; first += s.lanes) {
     s.load(batch, first);
     s.execute();

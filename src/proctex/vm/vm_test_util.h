@@ -31,6 +31,11 @@ struct Builder {
     p.inputs.push_back({name, component, r});
     return r;
   }
+  Reg field(const std::string& name) {
+    const Reg r = reg(Type::Float, name);
+    p.fields.push_back({name, r});
+    return r;
+  }
   Reg constant(float v) {
     const Reg r = reg(Type::Float);
     p.emit(Op::Const, {r}, {}, ir::float_bits(v));

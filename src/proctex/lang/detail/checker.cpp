@@ -235,7 +235,7 @@ void Checker::global_declaration(VarDecl& decl) {
           error(d.loc, "input 'MCposition' must be declared as vec2 or vec3, not " +
                            symbol->type.name());
       } else if (!input) {
-        error(d.loc, "unknown input '" + d.name + "'; the known inputs are " + known_input_list());
+        surface_field(*symbol, d);
       } else {
         const Type expected = Type::vector(Base::Float, input->components);
         if (!(symbol->type == expected) && !symbol->type.is_error())
@@ -255,6 +255,32 @@ void Checker::global_declaration(VarDecl& decl) {
     out_.globals.push_back(symbol);
     out_.global_decls.push_back(&decl);
   }
+}
+
+// An input that is not built in is a surface field, which the caller supplies by name: only a
+// float (a chemical's concentration, a weight), so that every consumer can store and
+// interpolate fields alike. A non-float is most likely a misspelled built-in, hence the list.
+void Checker::surface_field(VarSymbol& symbol, const Declarator& d) {
+  if (symbol.type.is_error()) return;
+  if (!(symbol.type == Type::scalar(Base::Float))) {
+    error(d.loc, "unknown input '" + d.name + "' of type " + symbol.type.name() +
+                     ": a surface field input must be a float; the built-in inputs are " +
+                     known_input_list());
+    return;
+  }
+  if (d.name.starts_with("gl_")) {
+    error(d.loc, "'" + d.name + "' cannot name a surface field: names starting with 'gl_' are reserved");
+    return;
+  }
+  if (functions_.count(d.name)) {
+    error(d.loc, "surface field '" + d.name + "' has the name of a function");
+    return;
+  }
+  if (structs_.count(d.name)) {
+    error(d.loc, "surface field '" + d.name + "' has the name of a struct");
+    return;
+  }
+  symbol.field = true;
 }
 
 void Checker::local_declaration(VarDecl& decl) {

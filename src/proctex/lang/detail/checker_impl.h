@@ -27,6 +27,7 @@ class Checker {
   int array_size(Expr& size);
   const StructInfo* declare_struct(StructDecl& decl);
   void global_declaration(VarDecl& decl);
+  void surface_field(VarSymbol& symbol, const Declarator& d);
   void local_declaration(VarDecl& decl);
   VarSymbol* declare_variable(VarDecl& decl, Declarator& d, Storage storage, bool global);
   void check_initializer(VarSymbol& symbol, Declarator& d);

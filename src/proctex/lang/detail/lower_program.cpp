@@ -1,4 +1,5 @@
-// The program around main: inputs, parameters, globals, outputs, the discard register.
+// The program around main: inputs, surface fields, parameters, globals, outputs, the discard
+// register.
 #include <map>
 
 #include "proctex/lang/detail/lowering.h"
@@ -46,6 +47,13 @@ ir::Program lower_program(const CheckedProgram& checked, std::string_view source
     state.type = symbol.type;
     switch (symbol.storage) {
       case Storage::Input: {
+        if (symbol.field) {
+          const Reg r = lower.fresh(ir::Type::Float, symbol.name);
+          program.fields.push_back(ir::FieldBinding{symbol.name, r});
+          state.regs.push_back(r);
+          lower.vars_[&symbol] = state;
+          break;
+        }
         const bool mc = symbol.name == "MCposition";
         const std::string bound = mc ? "P" : symbol.name;
         for (int c = 0; c < symbol.type.components(); ++c) state.regs.push_back(input_reg(bound, c));

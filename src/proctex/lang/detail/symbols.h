@@ -29,6 +29,7 @@ struct VarSymbol {
   const VarDecl* decl = nullptr;
   const Declarator* declarator = nullptr;
   ir::OutputRole role = ir::OutputRole::Other;  // Output only
+  bool field = false;  // Input only: a surface field (a float input that is not built in)
 };
 
 struct FunctionInfo {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "proctex/base/source_loc.h"
@@ -55,6 +56,13 @@ struct InputSlot {
   int component;
 };
 
+// A surface field: Decoded::fields[k] is field slot k, which each run points at the batch's
+// values of that name (or at nothing: 0 on every lane).
+struct FieldSlot {
+  ir::Reg reg;
+  std::string name;
+};
+
 inline constexpr std::uint32_t kNoPlane = std::numeric_limits<std::uint32_t>::max();
 
 struct Decoded {
@@ -73,6 +81,7 @@ struct Decoded {
   std::vector<ir::Reg> zero_at_start;
 
   std::vector<InputSlot> inputs;
+  std::vector<FieldSlot> fields;
   std::vector<ir::Reg> color, normal;
   std::optional<ir::Reg> opacity;
   std::uint32_t noise_instructions = 0;

@@ -83,6 +83,7 @@ std::vector<std::uint8_t> effective_uniform(const ir::Program& program) {
     const ir::InputInfo* info = ir::find_input(input.name);
     if (!info || info->varying) uniform[input.reg] = 0;
   }
+  for (const ir::FieldBinding& field : program.fields) uniform[field.reg] = 0;
   for (bool changed = true; changed;) {
     changed = false;
     for (const ir::Instruction& in : program.code) {
@@ -107,6 +108,7 @@ std::vector<ir::Reg> maybe_read_unassigned(const ir::Program& program,
   const std::vector<Block> blocks = basic_blocks(program, label_pc);
   RegSet entry(regs, false);
   for (const ir::InputBinding& input : program.inputs) entry.insert(input.reg);
+  for (const ir::FieldBinding& field : program.fields) entry.insert(field.reg);
   for (const ir::Parameter& param : program.params)
     for (ir::Reg r : param.regs) entry.insert(r);
 

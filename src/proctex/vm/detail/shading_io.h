@@ -47,13 +47,18 @@ inline float input_value(const ShadingBatch& batch, InputSource source, int c, s
   return array ? array[i] : input_default(batch, source, c);
 }
 
+// field_arrays[k] = the batch's values for field slot k (Decoded::fields), or null when the
+// batch does not supply it (the field then reads 0). field_arrays has one entry per slot.
+void resolve_fields(const Decoded& d, const ShadingBatch& batch, std::vector<const float*>& field_arrays);
+
 // The program outputs that out.other asks for, in its order; UserError for a name it lacks.
 std::vector<const ir::Output*> named_outputs(const Executable& executable, const OutputBatch& out);
 
 // Parameter values must be made for the executable they are used with.
 void check_parameters(const Executable& executable, const ParameterValues& parameters);
 
-// Checks what the executors assume of a batch (quads need count % 4 == 0).
+// Checks what the executors assume of a batch (quads need count % 4 == 0, field names are
+// distinct).
 void check_batch(const ShadingBatch& batch);
 
 // An output register's value as a float.

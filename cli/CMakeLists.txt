@@ -10,9 +10,11 @@ add_executable(proctex
   progress.cpp
   rd_command.cpp
   rd_options.cpp
+  rd_surface.cpp
+  cell_textures.cpp
   render_command.cpp
   spectrum_command.cpp
   texture_loading.cpp)
-target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::texture proctex::noise proctex::image proctex::base
+target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
   CLI11::CLI11 nlohmann_json::nlohmann_json proctex_options)
 target_include_directories(proctex PRIVATE ${PROJECT_SOURCE_DIR})

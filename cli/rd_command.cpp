@@ -13,6 +13,7 @@
 #include "cli/noise_options.h"
 #include "cli/progress.h"
 #include "cli/rd_options.h"
+#include "cli/rd_surface.h"
 #include "cli/texture_loading.h"
 #include "proctex/base/error.h"
 #include "proctex/image/image_io.h"
@@ -24,16 +25,6 @@
 namespace proctex::cli {
 namespace {
 
-struct RdArgs {
-  std::string model = "turing", preset, size = "256x256", output, init = "random";
-  std::string boundary = "periodic", species, colormap = "grey", diffusion_map, reaction, range;
-  std::vector<std::string> params, anisotropy;
-  std::optional<int> steps;
-  std::optional<float> dt;
-  int frames = 0, threads = 0;
-  std::uint64_t seed = 1;
-  bool strict = false, describe = false;
-};
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -100,6 +91,7 @@ void run_rd(const RdArgs& a) {
     model->set(name, value);
   }
   if (a.describe) return describe(*model);
+  if (!a.mesh.empty()) return run_rd_surface(a, *model);
   if (a.output.empty()) throw UserError("give -o OUTPUT (.png, .exr or .npy)");
   const std::string ext = lower_extension(a.output);
   if (ext != ".png" && ext != ".exr" && ext != ".npy")
@@ -184,7 +176,7 @@ void run_rd(const RdArgs& a) {
 
 void add_rd_command(CLI::App& app) {
   auto a = std::make_shared<RdArgs>();
-  CLI::App* cmd = app.add_subcommand("rd", "grow a reaction-diffusion texture on a grid");
+  CLI::App* cmd = app.add_subcommand("rd", "grow a reaction-diffusion texture on a grid or on a mesh's surface");
   cmd->add_option("--model", a->model, "turing, meinhardt, gray-scott or general")
       ->capture_default_str();
   cmd->add_option("--preset", a->preset, "a named parameter set (gray-scott: spots, stripes, ...)");
@@ -212,7 +204,20 @@ void add_rd_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_flag("--strict", a->strict, "refuse a --dt above the stability limit");
   cmd->add_flag("--describe", a->describe, "list the model's chemicals, parameters and presets");
-  cmd->add_option("-o,--output", a->output, "image to write (.png colour-mapped; .exr, .npy raw)");
+  cmd->add_option("-o,--output", a->output,
+                  "image to write (.png colour-mapped; .exr, .npy raw); with --mesh the cells (.ply)");
+  cmd->add_option("--mesh", a->mesh, "grow the pattern on this mesh's surface (Turk 1991) instead of a grid");
+  cmd->add_option("--cells", a->cells, "with --mesh: the number of cells spread over the surface")
+      ->capture_default_str();
+  cmd->add_option("--relax", a->relax,
+                  "with --mesh: relaxation passes (default: until the largest move is below 1% of the "
+                  "repulsion radius, at most 100)");
+  cmd->add_option("--laplacian", a->laplacian, "with --mesh: turk (the seed's) or fv (finite volumes)")
+      ->capture_default_str();
+  cmd->add_option("--direction", a->direction,
+                  "with --mesh: a direction field for --anisotropy AX,AY (along, across): along-x|y|z, "
+                  "around-x|y|z or TEX.ptl writing `out vec3 direction`");
+  cmd->add_option("--retile", a->retile, "with --mesh: also write Turk's re-tiled surface, coloured (.ply)");
   cmd->callback([a] { run_rd(*a); });
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // Parsing `proctex rd`'s option values, with errors that name the option and the value.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +9,23 @@
 #include "proctex/rd/solver.h"
 
 namespace proctex::cli {
+
+// `proctex rd`'s options as given.
+struct RdArgs {
+  std::string model = "turing", preset, size = "256x256", output, init = "random";
+  std::string boundary = "periodic", species, colormap = "grey", diffusion_map, reaction, range;
+  std::vector<std::string> params, anisotropy;
+  std::optional<int> steps;
+  std::optional<float> dt;
+  int frames = 0, threads = 0;
+  std::uint64_t seed = 1;
+  bool strict = false, describe = false;
+  // On a mesh's surface (cli/rd_surface.cpp).
+  std::string mesh, laplacian = "turk", retile, direction;
+  std::size_t cells = 10000;
+  int relax = -1;
+};
+
 
 // "256" (square) or "WxH".
 struct GridSize {

@@ -8,7 +8,8 @@ add_library(proctex_surface
   laplacian.cpp
   field.cpp
   cell_ply.cpp
-  pipeline.cpp)
+  pipeline.cpp
+  retile.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
 

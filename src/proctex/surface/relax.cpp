@@ -64,13 +64,17 @@ RelaxReport relax(const SurfaceMesh& mesh, std::vector<SurfacePoint>& points,
         moves[i] = move;
       }
     });
+    parallel_for_chunks(points.size(), 1024, options.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (moves[i] == Vec3f{}) continue;
+        points[i] = walk(mesh, points[i], moves[i]);
+        // The move made, not the one asked for: a point pushed against a rim stays there.
+        moves[i] = points[i].position - positions[i];
+      }
+    });
     float largest = 0.0f;
     for (const Vec3f& m : moves) largest = std::max(largest, dot(m, m));
     largest = std::sqrt(largest);
-    parallel_for_chunks(points.size(), 1024, options.threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-        if (moves[i] != Vec3f{}) points[i] = walk(mesh, points[i], moves[i]);
-    });
     report.passes = pass + 1;
     report.largest_move = largest;
     if (options.on_pass) options.on_pass(pass + 1, largest);

@@ -1,0 +1,23 @@
+#pragma once
+// A texture evaluated at the cells of a surface, for what `proctex rd --mesh` reads from PTL: a
+// diffusion map (the colour's luminance) and a direction field (`out vec3 direction`). Each
+// cell is shaded at P = Pref = its site, N = the surface's normal there.
+#include <vector>
+
+#include "proctex/base/vec.h"
+#include "proctex/surface/cells.h"
+#include "proctex/texture/texture.h"
+
+namespace proctex::cli {
+
+// Luminance 0.2126 R + 0.7152 G + 0.0722 B of the texture's colour at each cell.
+std::vector<float> luminance_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
+                                      int threads);
+
+// The texture's `out vec3 direction` at each cell, projected onto the tangent plane and
+// normalised (zero where it is normal to the surface). UserError when the texture has no such
+// output.
+std::vector<Vec3f> direction_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
+                                      int threads);
+
+}  // namespace proctex::cli

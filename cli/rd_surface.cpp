@@ -1,0 +1,176 @@
+#include "cli/rd_surface.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/cell_textures.h"
+#include "cli/noise_options.h"
+#include "cli/progress.h"
+#include "cli/texture_loading.h"
+#include "proctex/base/error.h"
+#include "proctex/base/transform.h"
+#include "proctex/mesh/mesh_io.h"
+#include "proctex/rd/cell_solver.h"
+#include "proctex/rd/colormap.h"
+#include "proctex/surface/cell_ply.h"
+#include "proctex/surface/laplacian.h"
+#include "proctex/surface/pipeline.h"
+#include "proctex/surface/retile.h"
+
+namespace proctex::cli {
+namespace {
+
+bool is_texture(const std::string& path) { return path.ends_with(".ptl") || path.ends_with(".ir"); }
+
+std::string ply_frame_path(const std::string& output, int step) {
+  const std::filesystem::path p(output);
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, "_%04d.ply", step);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+
+// The index of the chemical --species names (or the model's display species).
+std::size_t shown_species(const RdArgs& a, const rd::Model& model) {
+  const std::string shown = a.species.empty() ? model.display_species() : a.species;
+  for (std::size_t s = 0; s < model.species().size(); ++s)
+    if (model.species()[s] == shown) return s;
+  std::string names;
+  for (const std::string& n : model.species()) names += (names.empty() ? "" : ", ") + n;
+  throw UserError("--species " + shown + ": the " + model.name() + " model has no chemical '" + shown +
+                  "' (its chemicals: " + names + ")");
+}
+
+void write_retile(const RdArgs& a, const surface::CellGraph& cells, const std::vector<float>& values) {
+  const rd::Colormap map = rd::parse_colormap(a.colormap);
+  std::array<float, 2> range = rd::value_range(values);
+  if (!a.range.empty()) {
+    const std::vector<float> r = parse_floats("--range", a.range, 2, 2);
+    range = {r[0], r[1]};
+  }
+  const image::Image colours = rd::apply_colormap(values, static_cast<int>(values.size()), 1, map, range[0], range[1]);
+  std::vector<std::uint8_t> rgb(3 * cells.size());
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    rgb[i] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(colours.pixels[i], 0.0f, 1.0f)));
+  std::vector<Vec3f> positions(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) positions[i] = cells.sites[i].position;
+  surface::write_mesh_ply(a.retile, positions, cells.normals, rgb, surface::retile_triangles(cells));
+}
+
+}  // namespace
+
+std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads) {
+  if (is_texture(spec)) return direction_at_cells(*load_texture(spec), cells, threads);
+  const bool along = spec.starts_with("along-"), around = spec.starts_with("around-");
+  const char axis_name = spec.empty() ? '?' : spec.back();
+  if ((!along && !around) || spec.size() != (along ? 7u : 8u) || axis_name < 'x' || axis_name > 'z')
+    throw UserError("--direction " + spec + ": give along-x|y|z, around-x|y|z or a PTL texture with `out vec3 direction`");
+  Vec3f axis{};
+  axis[axis_name - 'x'] = 1.0f;
+  Vec3f lo = cells.sites[0].position, hi = lo;
+  for (const auto& s : cells.sites)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], s.position[c]), hi[c] = std::max(hi[c], s.position[c]);
+  const Vec3f centre = (lo + hi) * 0.5f;
+  std::vector<Vec3f> out(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Vec3f d = along ? axis : cross(axis, cells.sites[i].position - centre);
+    const Vec3f n = cells.normals[i];
+    out[i] = normalize(d - n * dot(d, n));
+  }
+  return out;
+}
+
+void run_rd_surface(const RdArgs& a, rd::Model& model) {
+  if (a.output.empty()) throw UserError("give -o CELLS.ply");
+  const std::filesystem::path out(a.output);
+  if (out.extension() != ".ply")
+    throw UserError(a.output + ": on a mesh the output is the cells as a PLY file (give -o CELLS.ply)");
+  if (!a.retile.empty() && std::filesystem::path(a.retile).extension() != ".ply")
+    throw UserError("--retile " + a.retile + ": the re-tiled surface is written as PLY (give --retile OUT.ply)");
+  if (!a.reaction.empty() && model.name() != "general")
+    throw UserError("--reaction is the general model's reaction term");
+  if (!a.anisotropy.empty() && a.direction.empty())
+    throw UserError("--anisotropy on a mesh scales diffusion along and across a direction field: give --direction too");
+  if (a.frames < 0) throw UserError("--frames " + std::to_string(a.frames) + ": must not be negative");
+  const std::size_t shown = shown_species(a, model);
+  const surface::LaplacianKind laplacian = surface::parse_laplacian(a.laplacian);
+  if (a.diffusion_map.size() && !is_texture(parse_diffusion_map(a.diffusion_map).path))
+    throw UserError("--diffusion-map " + a.diffusion_map +
+                    ": on a mesh the map is a PTL texture, evaluated at each cell (an image would need a UV atlas)");
+
+  const surface::SurfaceMesh mesh = surface::prepare_surface(mesh::load_mesh(a.mesh), a.mesh);
+  if (mesh.nonmanifold_edges > 0)
+    std::fprintf(stderr, "proctex: note: %s: %zu non-manifold edges are cut (treated as rims); e.g. %s\n",
+                 a.mesh.c_str(), mesh.nonmanifold_edges, mesh.first_nonmanifold.c_str());
+  surface::PipelineOptions pipeline_options;
+  pipeline_options.cells = a.cells;
+  pipeline_options.seed = a.seed;
+  pipeline_options.relax_iterations = a.relax;
+  pipeline_options.threads = a.threads;
+  const surface::Pipeline pipeline = surface::build_pipeline(mesh, pipeline_options);
+  const surface::CellGraph& cells = pipeline.cells;
+  std::fprintf(stderr, "%s: %zu cells on %s, relaxed in %d passes (%.2f s, largest last move %.1f%% of r)\n",
+               a.output.c_str(), cells.size(), a.mesh.c_str(), pipeline.relaxation.passes,
+               pipeline.relaxation.seconds,
+               100.0 * pipeline.relaxation.largest_move / pipeline.relaxation.radius);
+
+  const rd::Domain domain = rd::Domain::cells(cells);
+  rd::SurfaceDiffusion diffusion;
+  diffusion.weights = surface::laplacian_weights(cells, laplacian, model.spacing());
+  if (!a.direction.empty()) diffusion.direction = direction_field(a.direction, cells, a.threads);
+
+  rd::SolverOptions options;
+  options.dt = a.dt.value_or(model.default_dt());
+  options.steps = a.steps.value_or(model.default_steps(domain));
+  if (options.steps < 0) throw UserError("--steps " + std::to_string(options.steps) + ": must not be negative");
+  std::vector<AnisotropySetting> settings;
+  for (const std::string& text : a.anisotropy) settings.push_back(parse_anisotropy(text));
+  options.anisotropy = resolve_anisotropy(settings, model.species());
+  if (!a.diffusion_map.empty()) {
+    const DiffusionMapSpec spec = parse_diffusion_map(a.diffusion_map);
+    std::vector<float> scale = luminance_at_cells(*load_texture(spec.path), cells, a.threads);
+    for (float& v : scale) {
+      if (!std::isfinite(v)) throw UserError("--diffusion-map " + spec.path + ": the map has non-finite values");
+      v = spec.min + std::clamp(v, 0.0f, 1.0f) * (spec.max - spec.min);
+    }
+    options.diffusion_scale = std::move(scale);
+  }
+  options.strict = a.strict;
+  options.threads = a.threads;
+  options.seed = a.seed;
+
+  rd::InitialState init;
+  if (a.init == "spot") init.kind = rd::InitialState::Kind::Spot;
+  else if (a.init != "random") init.kind = rd::InitialState::Kind::Image;  // refused by the domain
+  const rd::Grid start = model.initial_state(domain, init, a.seed);
+
+  ProgressBar progress(a.output);
+  options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  auto write_cells = [&](const std::string& path, const rd::Grid& state) {
+    std::vector<surface::NamedValues> fields;
+    for (std::size_t s = 0; s < model.species().size(); ++s) fields.push_back({model.species()[s], &state.planes[s]});
+    surface::write_cells_ply(path, cells, fields, diffusion.weights);
+  };
+  if (a.frames > 0) {
+    options.frame_every = a.frames;
+    options.on_frame = [&](int step, const rd::Grid& g) { write_cells(ply_frame_path(a.output, step), g); };
+  }
+  rd::CellSimulation simulation(model, cells, diffusion, start, options);
+  const rd::StepPlan& plan = simulation.plan();
+  if (plan.substeps > 1)
+    std::fprintf(stderr,
+                 "proctex: note: --dt %g exceeds the explicit stability limit %g for these cells; taking "
+                 "%d sub-steps of %g per step (--strict refuses instead)\n",
+                 static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
+                 static_cast<double>(plan.dt));
+  const rd::RunReport report = simulation.advance(options.steps);
+  progress.finish();
+  const rd::Grid& state = simulation.state();
+  write_cells(a.output, state);
+  if (!a.retile.empty()) write_retile(a, cells, state.planes[shown]);
+  const double seconds = std::max(report.seconds, 1e-9);
+  std::fprintf(stderr, "%s: %s on %zu cells, %d steps of %g, %.3f s, %.1f Mcell-updates/s\n", a.output.c_str(),
+               model.name().c_str(), cells.size(), report.steps, static_cast<double>(options.dt), report.seconds,
+               report.cell_updates / seconds * 1e-6);
+}
+
+}  // namespace proctex::cli

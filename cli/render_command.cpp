@@ -27,7 +27,7 @@ namespace {
 struct RenderArgs {
   std::string input, object = "torus", output, size, filter, frames, aov, tone_map;
   bool object_given = false;
-  std::vector<std::string> settings;
+  std::vector<std::string> settings, fields;
   std::optional<int> spp, max_depth;
   std::optional<float> exposure;
   int threads = 0;
@@ -40,6 +40,26 @@ std::string lower_extension(const std::filesystem::path& p) {
   return ext;
 }
 
+// --field [INPUT=]CELLS.ply:PROPERTY: the texture's field input INPUT (default: PROPERTY).
+render::FieldSource parse_field(const std::string& text) {
+  render::FieldSource field;
+  std::string rest = text;
+  const auto equals = rest.find('=');
+  if (equals != std::string::npos) {
+    field.input = rest.substr(0, equals);
+    rest = rest.substr(equals + 1);
+  }
+  const auto colon = rest.rfind(':');
+  if (colon == std::string::npos || colon + 1 == rest.size() || colon == 0)
+    throw UserError("--field " + text + ": expected CELLS.ply:PROPERTY (e.g. spots.ply:b), or INPUT=CELLS.ply:PROPERTY");
+  field.path = rest.substr(0, colon);
+  field.property = rest.substr(colon + 1);
+  if (field.input.empty()) field.input = field.property;
+  if (!std::filesystem::is_regular_file(field.path))
+    throw UserError("--field " + text + ": file not found: '" + field.path + "'");
+  return field;
+}
+
 // The object on a ground plane under the default camera and light (the benchmark
 // framing: camera at (0, 3.2, -4.2), 40 degrees, light at (-5, 8, -6)).
 render::Scene object_scene(const RenderArgs& a) {
@@ -50,6 +70,7 @@ render::Scene object_scene(const RenderArgs& a) {
   object.texture = a.input;
   object.parameters = a.settings;
   object.name = a.object;
+  for (const std::string& text : a.fields) object.fields.push_back(parse_field(text));
   float bottom = -1.0f;
   if (a.object == "torus") {
     object.shape.kind = Shape::Kind::Torus;
@@ -144,9 +165,9 @@ void run_render(const RenderArgs& a) {
   }
   render::Scene scene;
   if (lower_extension(a.input) == ".toml") {
-    if (!a.settings.empty() || a.object_given)
-      throw UserError(a.input + ": --object and --set apply to a texture; a scene file sets its "
-                                "objects and their parameters itself");
+    if (!a.settings.empty() || a.object_given || !a.fields.empty())
+      throw UserError(a.input + ": --object, --set and --field apply to a texture; a scene file sets its "
+                                "objects, their parameters and fields itself");
     scene = render::load_scene(a.input);
   } else {
     scene = object_scene(a);
@@ -238,6 +259,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--filter", a->filter, "gaussian (default), mitchell or box");
   cmd->add_option("--set", a->settings, "NAME=VALUE: set a uniform of the texture")
       ->allow_extra_args(false);  // one value per --set: the texture name is not taken as one
+  cmd->add_option("--field", a->fields,
+                  "[INPUT=]CELLS.ply:PROPERTY: a surface field for the texture's `in float INPUT;` "
+                  "(e.g. the cells of proctex rd --mesh), looked up at each point");
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");
   cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");

@@ -7,11 +7,12 @@ add_library(proctex_render
   deformation.cpp
   renderer.cpp
   detail/embree_scene.cpp
+  detail/fields.cpp
   detail/prepared.cpp
   detail/shading.cpp
   detail/tile_merge.cpp)
 add_library(proctex::render ALIAS proctex_render)
-target_link_libraries(proctex_render PUBLIC proctex::texture proctex::mesh proctex::image
+target_link_libraries(proctex_render PUBLIC proctex::texture proctex::surface proctex::mesh proctex::image
   proctex::base proctex_options PRIVATE embree tomlplusplus::tomlplusplus)
 
 if(PROCTEX_BUILD_TESTS)

@@ -63,6 +63,16 @@ struct Material {
   Vec3f color = vec3(0.8f, 0.8f, 0.8f);  // used when the object has no texture
 };
 
+// A surface field an object carries (values at cells, e.g. `proctex rd --mesh` output), given
+// to its texture as the field input `input` (`in float b;`), looked up at the rest point by
+// Turk's weighted sum (surface/field.h).
+struct FieldSource {
+  std::string input;     // the texture's field input
+  std::string path;      // a PLY file whose vertices carry the values
+  std::string property;  // the vertex property that holds them
+  std::string origin;    // where it was written, "FILE:LINE:COL: KEY", or empty (--field)
+};
+
 struct Object {
   std::string name;
   Shape shape;
@@ -74,6 +84,7 @@ struct Object {
   std::vector<std::string> parameter_origins;
   Deformation deformation;
   Material material;
+  std::vector<FieldSource> fields;
 };
 
 struct Background {

@@ -74,7 +74,7 @@ constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
 constexpr std::string_view kObjectKeys[] = {
     "name", "shape",     "radius", "minor_radius", "height",  "half_size",  "size",     "axis",
     "profile", "file", "translate", "rotate", "scale", "texture", "parameters", "material",
-    "deform"};
+    "deform", "fields"};
 constexpr std::string_view kMaterialKeys[] = {
     "diffuse", "specular", "roughness", "reflectivity", "transmission", "ior", "color"};
 constexpr std::string_view kDeformKeys[] = {"type", "amount"};
@@ -322,7 +322,9 @@ class SceneReader {
 
   // A file the scene refers to: relative names are relative to the scene file's directory.
   std::string read_file(const toml::node& node, const std::string& key) const {
-    const std::string name = read_string(node, key);
+    return existing_file(node, key, read_string(node, key));
+  }
+  std::string existing_file(const toml::node& node, const std::string& key, const std::string& name) const {
     if (name.empty()) fail(node, key, "expected a file name, got an empty string");
     const fs::path given(name);
     const fs::path resolved = (given.is_absolute() ? given : directory_ / given).lexically_normal();
@@ -477,7 +479,37 @@ class SceneReader {
     if (const toml::node* node = table.get("deform"))
       object.deformation =
           read_deformation(read_table(*node, prefix + ".deform"), prefix + ".deform");
+    if (const toml::node* node = table.get("fields")) {
+      if (object.texture.empty())
+        fail(key_of(table, "fields").source().begin, prefix + ".fields",
+             "give surface fields to a texture, but the object has no texture");
+      object.fields = read_fields(read_table(*node, prefix + ".fields"), prefix + ".fields");
+    }
     return object;
+  }
+
+  // INPUT = "CELLS.ply" (the property named INPUT) or "CELLS.ply:PROPERTY".
+  std::vector<FieldSource> read_fields(const toml::table& table, const std::string& prefix) const {
+    std::vector<FieldSource> fields;
+    for (const auto& [name, value] : table) {
+      const std::string key = join_key(prefix, name.str());
+      if (!is_identifier(name.str()))
+        fail(name.source().begin, key, "not a field input name (letters, digits and _, not starting with a digit)");
+      FieldSource field;
+      field.input = std::string(name.str());
+      std::string text = read_string(value, key);
+      const auto colon = text.rfind(':');
+      field.property = field.input;
+      if (colon != std::string::npos && colon + 1 < text.size() && is_identifier(text.substr(colon + 1))) {
+        field.property = text.substr(colon + 1);
+        text = text.substr(0, colon);
+      }
+      field.path = existing_file(value, key, text);
+      field.origin = origin(value.source().begin, key);
+      fields.push_back(std::move(field));
+    }
+    std::sort(fields.begin(), fields.end(), [](const FieldSource& a, const FieldSource& b) { return a.origin < b.origin; });
+    return fields;
   }
 
   Shape read_shape(const toml::table& table, const std::string& prefix,

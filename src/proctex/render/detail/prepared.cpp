@@ -1,9 +1,12 @@
 #include "proctex/render/detail/prepared.h"
 
+#include <algorithm>
+
 #include "proctex/base/error.h"
 #include "proctex/mesh/mesh_io.h"
 #include "proctex/mesh/normals.h"
 #include "proctex/render/deformation.h"
+#include "proctex/render/detail/fields.h"
 #include "proctex/render/lathe.h"
 #include "proctex/render/tessellate.h"
 #include "proctex/texture/parameters.h"
@@ -71,9 +74,14 @@ PreparedScene prepare(const Scene& scene) {
         }
         if (object.shape.fit_mesh) {
           // Standing on y = -1, where the default scene's ground is, whatever its proportions.
+          const mesh::Bounds before = mesh::bounds(p.mesh);
           p.mesh = mesh::normalized_to_unit(p.mesh, 2.0f);
           const float lift = -1.0f - mesh::bounds(p.mesh).lo[1];
           for (Vec3f& v : p.mesh.positions) v[1] += lift;
+          const Vec3f extent = before.hi - before.lo;
+          const float largest = std::max({extent[0], extent[1], extent[2]});
+          p.fit_scale = largest > 0.0f ? 2.0f / largest : 1.0f;
+          p.fit_offset = (before.lo + before.hi) * (-0.5f * p.fit_scale) + vec3(0.0f, lift, 0.0f);
         }
         if (p.mesh.normals.size() != p.mesh.positions.size())
           p.mesh.normals = mesh::smooth_normals(p.mesh);
@@ -105,6 +113,7 @@ PreparedScene prepare(const Scene& scene) {
         p.needs_uv = p.needs_uv || input.name == "uv";
         p.needs_color = p.needs_color || (input.name == "Cd" && !p.mesh.colors.empty());
       }
+    prepare_fields(p, object, owner);
     out.objects.push_back(std::move(p));
   }
   out.sky = prepare_texture(scene.background.texture, scene.background.parameters,

@@ -10,6 +10,7 @@
 #include "proctex/base/transform.h"
 #include "proctex/mesh/mesh.h"
 #include "proctex/render/scene.h"
+#include "proctex/surface/field.h"
 #include "proctex/texture/texture.h"
 #include "proctex/vm/parameter_values.h"
 
@@ -28,6 +29,14 @@ struct PreparedTexture {
   bool has_height = false;  // writes `out float height`: bump mapping from its gradient
 };
 
+// A surface field given to a texture's field input: cells in the object's space (fitted like its
+// mesh) and which of their values.
+struct PreparedField {
+  std::string input;
+  std::shared_ptr<const surface::CellSamples> cells;
+  int values = 0;
+};
+
 struct PreparedObject {
   const Object* source = nullptr;
   Affine to_world, to_object;
@@ -42,6 +51,10 @@ struct PreparedObject {
   bool needs_uv = false;              // the texture reads `uv`
   bool needs_color = false;           // the texture reads `Cd` and the mesh has vertex colours
   PreparedTexture texture;            // empty texture: the material's colour
+  // A mesh fitted for --object: object-space points are p * fit_scale + fit_offset of the file's.
+  float fit_scale = 1.0f;
+  Vec3f fit_offset{};
+  std::vector<PreparedField> fields;  // one per field input of the texture
 };
 
 struct PreparedScene {

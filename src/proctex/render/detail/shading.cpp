@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "proctex/render/detail/fields.h"
 #include "proctex/render/detail/optics.h"
 #include "proctex/vm/batch.h"
 
@@ -334,6 +335,12 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       batch.uv[1] = in.at(7);
       if (object.needs_color)
         for (int c = 0; c < 4; ++c) batch.Cd[c] = in.at(11 + c);
+      thread_local std::vector<float> field_planes;
+      thread_local std::vector<vm::FieldInput> field_table;
+      if (!object.fields.empty()) {
+        sample_fields(object, m, batch.P, batch.N, field_planes, field_table);
+        batch.fields = field_table;
+      }
       vm::OutputBatch out;
       for (int c = 0; c < 4; ++c) out.color[c] = out_plane(c);
       for (int c = 0; c < 3; ++c) out.normal[c] = out_plane(4 + c);

@@ -1,0 +1,22 @@
+#pragma once
+// Surface fields on rendered objects: loading the cells an object carries for its texture's
+// field inputs, and filling the field planes of a shading batch.
+#include <string>
+#include <vector>
+
+#include "proctex/render/detail/prepared.h"
+#include "proctex/vm/batch.h"
+
+namespace proctex::render::detail {
+
+// Reads the object's FieldSources for its texture. UserError, naming where the field was given,
+// for a file that cannot be read or lacks the property, a field the texture does not read; and,
+// naming the object, for a field input of the texture that the object does not supply.
+void prepare_fields(PreparedObject& object, const Object& source, const std::string& owner);
+
+// One plane of m values per field of the object, at the points P with normals N (object space),
+// in `planes` (resized), and the batch's field table pointing at them.
+void sample_fields(const PreparedObject& object, std::size_t m, const float* const P[3],
+                   const float* const N[3], std::vector<float>& planes, std::vector<vm::FieldInput>& table);
+
+}  // namespace proctex::render::detail

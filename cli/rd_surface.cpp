@@ -58,12 +58,18 @@ void write_retile(const RdArgs& a, const surface::CellGraph& cells, const std::v
 
 }  // namespace
 
-std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads) {
-  if (is_texture(spec)) return direction_at_cells(*load_texture(spec), cells, threads);
+void check_direction_preset(const std::string& spec) {
   const bool along = spec.starts_with("along-"), around = spec.starts_with("around-");
   const char axis_name = spec.empty() ? '?' : spec.back();
   if ((!along && !around) || spec.size() != (along ? 7u : 8u) || axis_name < 'x' || axis_name > 'z')
     throw UserError("--direction " + spec + ": give along-x|y|z, around-x|y|z or a PTL texture with `out vec3 direction`");
+}
+
+std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads) {
+  if (is_texture(spec)) return direction_at_cells(*load_texture(spec), cells, threads);
+  check_direction_preset(spec);
+  const bool along = spec.starts_with("along-");
+  const char axis_name = spec.back();
   Vec3f axis{};
   axis[axis_name - 'x'] = 1.0f;
   Vec3f lo = cells.sites[0].position, hi = lo;
@@ -92,6 +98,11 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
     throw UserError("--anisotropy on a mesh scales diffusion along and across a direction field: give --direction too");
   if (a.frames < 0) throw UserError("--frames " + std::to_string(a.frames) + ": must not be negative");
   const std::size_t shown = shown_species(a, model);
+  if (a.init != "random" && a.init != "spot")
+    throw UserError("--init " + a.init + ": a start from an image needs a grid; on a mesh use random or spot");
+  if (a.cells < 4 || a.cells > (std::size_t{1} << 27))
+    throw UserError("--cells " + std::to_string(a.cells) + ": give 4 to 134217728 cells");
+  if (!a.direction.empty() && !is_texture(a.direction)) check_direction_preset(a.direction);
   const surface::LaplacianKind laplacian = surface::parse_laplacian(a.laplacian);
   if (a.diffusion_map.size() && !is_texture(parse_diffusion_map(a.diffusion_map).path))
     throw UserError("--diffusion-map " + a.diffusion_map +
@@ -99,7 +110,7 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
 
   const surface::SurfaceMesh mesh = surface::prepare_surface(mesh::load_mesh(a.mesh), a.mesh);
   if (mesh.nonmanifold_edges > 0)
-    std::fprintf(stderr, "proctex: note: %s: %zu non-manifold edges are cut (treated as rims); e.g. %s\n",
+    std::fprintf(stderr, "proctex: note: %s: %zu non-manifold edges are cut (points do not walk across them); e.g. %s\n",
                  a.mesh.c_str(), mesh.nonmanifold_edges, mesh.first_nonmanifold.c_str());
   surface::PipelineOptions pipeline_options;
   pipeline_options.cells = a.cells;
@@ -140,7 +151,6 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
 
   rd::InitialState init;
   if (a.init == "spot") init.kind = rd::InitialState::Kind::Spot;
-  else if (a.init != "random") init.kind = rd::InitialState::Kind::Image;  // refused by the domain
   const rd::Grid start = model.initial_state(domain, init, a.seed);
 
   ProgressBar progress(a.output);

@@ -13,6 +13,7 @@ void run_rd_surface(const RdArgs& args, rd::Model& model);
 // A direction field for the cells: a preset (along-x|y|z: the axis; around-x|y|z: circles about
 // the axis through the cells' centre) or a PTL texture's `out vec3 direction`, projected onto
 // each cell's tangent plane and normalised. UserError naming --direction otherwise.
+void check_direction_preset(const std::string& spec);
 std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads);
 
 }  // namespace proctex::cli

@@ -156,7 +156,7 @@ spawn expect_error 2 "--spp 100: must be 1 to 64" render "$tex" --spp 100 -o $o
 spawn expect_error 2 "--spp 0: must be 1 to 64" render "$tex" --spp 0 -o $o
 spawn expect_error 2 "--frames '1:3x': expected A:B" render "$tex" --frames 1:3x -o $o
 spawn expect_error 2 "--threads -3: must be 0 (all) or more" render "$tex" --threads -3 -o $o
-spawn expect_error 2 "a scene file sets its objects and their parameters itself" render "$examples/scenes/marble_donut.toml" --set Frequency=2 -o $o
+spawn expect_error 2 "a scene file sets its objects, their parameters and fields itself" render "$examples/scenes/marble_donut.toml" --set Frequency=2 -o $o
 spawn expect_error 2 "--filter 'lanczos': expected gaussian, mitchell or box" render "$tex" --filter lanczos -o $o
 spawn expect_error 2 "--tone-map 'aces': expected clamp or reinhard" render "$tex" --tone-map aces -o $o
 spawn expect_error 2 "--aov 'colour': expected normal, depth or albedo" render "$tex" --aov normal,colour -o $o

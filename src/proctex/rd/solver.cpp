@@ -375,6 +375,9 @@ StepPlan plan_steps(double limit, const SolverOptions& options) {
     // Sub-steps stay 10% under the limit: at the limit itself the grid's checkerboard mode
     // is only neutral for diffusion, and a reaction's own dynamics can make it grow.
     const double target = 0.9 * limit;
+    if (!(static_cast<double>(options.dt) / target < 1e6))
+      throw UserError("--dt " + number(options.dt) + " would need more than a million sub-steps per step: the "
+                      "stability limit is " + number(limit) + " (diffusion rates or weights too large)");
     plan.substeps = static_cast<int>(std::ceil(options.dt / target * (1.0 - 1e-9)));
     plan.substeps = std::max(plan.substeps, 2);
     plan.dt = static_cast<float>(static_cast<double>(options.dt) / plan.substeps);

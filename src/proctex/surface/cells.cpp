@@ -112,8 +112,13 @@ class CellBuilder {
     for (std::size_t head = 0; head < queue_.size(); ++head) {
       const std::uint32_t t = queue_[head];
       for (int e = 0; e < 3; ++e) {
-        if (mesh.across[t][static_cast<std::size_t>(e)] != kNone) continue;
+        if (!mesh.rim[t][static_cast<std::size_t>(e)]) continue;
         const Vec3f a = mesh.corner(t, e), b = mesh.corner(t, (e + 1) % 3);
+        // A rim clips along its line only where the site faces it: past its ends the line
+        // would cut off surface that goes on (around a hole's corner).
+        const Vec3f ab = b - a;
+        const float along = dot(p - a, ab) / std::max(dot(ab, ab), 1e-30f);
+        if (along < -0.25f || along > 1.25f) continue;
         if (segment_distance2(p, a, b) < reach_ * reach_) rims_.push_back({a, b, mesh.corner(t, (e + 2) % 3)});
       }
       for (std::uint32_t corner : mesh.triangles[t]) {

@@ -13,7 +13,8 @@
 //   fv    finite volumes: w_ij = (l_ij / d_ij) / A_i, edge length over distance over the cell's
 //         area, lengths measured in units where the mean cell has area h^2. Exact for linear
 //         functions on a plane; converges to the Laplace-Beltrami operator; conserves
-//         sum A_i C_i.
+//         sum A_i C_i. A cell's area counts as at least a fifth of the mean (a cell squeezed
+//         against a rim would otherwise force tiny time steps).
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ enum class LaplacianKind { Turk, FiniteVolume };
 
 // "turk" or "fv"; UserError naming --laplacian otherwise.
 LaplacianKind parse_laplacian(const std::string& name);
+
+// The area fv divides cell i's flux by (its own, or a fifth of the mean cell's if more): sum of
+// this times C is what fv diffusion conserves.
+double finite_volume_area(const CellGraph& graph, std::size_t i);
 
 // w_ij in the CSR layout of graph.neighbours.
 std::vector<float> laplacian_weights(const CellGraph& graph, LaplacianKind kind, float h = 1.0f);

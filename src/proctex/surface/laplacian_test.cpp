@@ -55,7 +55,7 @@ void expect_sphere_spectrum(LaplacianKind kind, double tolerance) {
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
   std::vector<double> mass(g.size(), 1.0);
   if (kind == LaplacianKind::FiniteVolume)
-    for (std::size_t i = 0; i < g.size(); ++i) mass[i] = g.areas[i] / (g.spacing * g.spacing);
+    for (std::size_t i = 0; i < g.size(); ++i) mass[i] = finite_volume_area(g, i) / (g.spacing * g.spacing);
   for (std::size_t i = 0; i < g.size(); ++i)
     for (std::uint32_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
       const double wij = w[e] * mass[i];
@@ -84,7 +84,8 @@ void expect_conserves(const SurfaceMesh& s, LaplacianKind kind) {
   for (std::size_t i = 0; i < g.size(); i += 7) c[i] = 1.0;
   auto total = [&] {
     double t = 0.0;
-    for (std::size_t i = 0; i < g.size(); ++i) t += (kind == LaplacianKind::FiniteVolume ? g.areas[i] : 1.0) * c[i];
+    for (std::size_t i = 0; i < g.size(); ++i)
+      t += (kind == LaplacianKind::FiniteVolume ? finite_volume_area(g, i) : 1.0) * c[i];
     return t;
   };
   const double before = total();

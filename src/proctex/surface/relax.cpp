@@ -36,9 +36,12 @@ RelaxReport relax(const SurfaceMesh& mesh, std::vector<SurfacePoint>& points,
   const float r = report.radius;
   const bool until_settled = options.iterations < 0;
   const int passes = until_settled ? 100 : options.iterations;
-  std::vector<Vec3f> positions(points.size()), moves(points.size());
+  std::vector<Vec3f> positions(points.size()), normals(points.size()), moves(points.size());
   for (int pass = 0; pass < passes; ++pass) {
-    for (std::size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      positions[i] = points[i].position;
+      normals[i] = mesh.normal_at(points[i].triangle, positions[i]);
+    }
     const SpatialGrid grid(positions, r);
     parallel_for_chunks(points.size(), 1024, options.threads, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
@@ -46,13 +49,15 @@ RelaxReport relax(const SurfaceMesh& mesh, std::vector<SurfacePoint>& points,
           moves[i] = Vec3f{};
           continue;
         }
+        // The smooth normal's tangent plane: it turns gradually as a point crosses edges, where
+        // the triangle's own plane would jump, and points would jitter from pass to pass.
         const Vec3f p = positions[i];
-        const Vec3f n = mesh.face_normals[points[i].triangle];
+        const Vec3f n = normals[i];
         Vec3f force{};
         grid.for_each_near(p, r, [&](std::uint32_t j, float d2) {
           if (j == i || d2 == 0.0f) return;
           // A point on a surface facing the other way is across a thin part, not beside p.
-          if (dot(mesh.face_normals[points[j].triangle], n) < 0.0f) return;
+          if (dot(normals[j], n) < 0.0f) return;
           const Vec3f d = p - positions[j];
           const float dist = std::sqrt(d2);
           const Vec3f in_plane = d - n * dot(d, n);

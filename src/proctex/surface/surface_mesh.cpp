@@ -121,6 +121,7 @@ void connect(SurfaceMesh& m) {
     return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
   });
   m.across.assign(m.triangles.size(), {kNone, kNone, kNone});
+  m.rim.assign(m.triangles.size(), {false, false, false});
   std::size_t unique_edges = 0;
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
@@ -139,6 +140,7 @@ void connect(SurfaceMesh& m) {
       m.across[edges[i + 1].triangle][edges[i + 1].edge] = edges[i].triangle;
     } else {
       ++m.boundary_edges;
+      m.rim[edges[i].triangle][edges[i].edge] = true;
     }
     i = j;
   }

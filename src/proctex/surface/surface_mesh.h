@@ -27,6 +27,9 @@ struct SurfaceMesh {
   // across[t][e]: the triangle on the other side of edge e (corner e to corner e + 1), or kNone
   // where the edge is a boundary (a hole's rim) or its neighbour is degenerate.
   std::vector<std::array<std::uint32_t, 3>> across;
+  // rim[t][e]: edge e of t belongs to t alone (a hole's or the surface's edge), as opposed to an
+  // edge that is cut (non-manifold) or meets a degenerate triangle, past which the surface goes on.
+  std::vector<std::array<bool, 3>> rim;
   // The triangles around vertex v: vertex_triangles[vertex_offsets[v] .. vertex_offsets[v + 1]).
   std::vector<std::uint32_t> vertex_offsets, vertex_triangles;
   double area = 0.0;            // of the whole surface

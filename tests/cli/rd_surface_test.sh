@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# proctex rd --mesh and render --field from the outside: the cells PLY (readable by numpy), the
+# re-tiled surface, determinism, fields in the renderer, and bad input (a one-line message
+# naming the option or file, a non-zero exit, no output file).
+set -u
+proctex=$1
+examples=$2
+source "$(dirname "$0")/lib.sh"
+bunny="$examples/meshes/bunny_res4.ply"
+
+"$proctex" rd --mesh "$bunny" --cells 800 --steps 2000 -o "$dir/cells.ply" --retile "$dir/retile.ply" \
+  2>"$dir/log" || fail "rd --mesh: $(cat "$dir/log")"
+grep -q "800 cells on .*bunny_res4.ply, relaxed in [0-9]* passes" "$dir/log" || fail "cells line: $(cat "$dir/log")"
+grep -q "turing on 800 cells, 2000 steps of 1, .* Mcell-updates/s" "$dir/log" || fail "final line: $(cat "$dir/log")"
+grep -q "non-manifold edges are cut" "$dir/log" || fail "the scan's non-manifold edges are not reported"
+head -c 600 "$dir/cells.ply" | grep -aq "^element vertex 800$" || fail "cells: vertex count"
+for p in "property float nx" "property float a" "property float b" "property float area" \
+         "property int vertex1" "property float weight" "format binary_little_endian 1.0"; do
+  head -c 600 "$dir/cells.ply" | grep -aq "^$p$" || fail "cells PLY lacks '$p'"
+done
+head -c 400 "$dir/retile.ply" | grep -aq "^property uchar red$" || fail "retile has no colours"
+head -c 400 "$dir/retile.ply" | grep -aq "^element face [1-9]" || fail "retile has no faces"
+
+# numpy opens it as the header says; the areas sum to about the bunny's surface.
+/usr/bin/python3 - "$dir/cells.ply" <<'PY' || fail "numpy cannot read the cells PLY"
+import sys, numpy as np
+data = open(sys.argv[1], 'rb').read()
+end = data.index(b'end_header\n') + len(b'end_header\n')
+lines = data[:end].decode().splitlines()
+names = [l.split()[2] for l in lines if l.startswith('property float') and lines.index(l) < [i for i, x in enumerate(lines) if x.startswith('element edge')][0]]
+n = int([l for l in lines if l.startswith('element vertex')][0].split()[2])
+v = np.frombuffer(data, dtype=[(k, '<f4') for k in names], count=n, offset=end)
+e = np.frombuffer(data, dtype=[('vertex1', '<i4'), ('vertex2', '<i4'), ('weight', '<f4')],
+                  offset=end + n * 4 * len(names))
+assert names[:6] == ['x', 'y', 'z', 'nx', 'ny', 'nz'] and 'b' in names, names
+assert np.all(np.isfinite(v['b'])) and v['b'].std() > 0.1, 'no pattern'
+assert e['vertex1'].min() >= 0 and e['vertex2'].max() < n and np.all(e['weight'] > 0)
+assert 2.5 * n < len(e) < 3.5 * n, len(e)  # about three pairs per cell
+assert abs(v["area"].sum() / 0.0531 - 1) < 0.1, v["area"].sum()  # the scan's 0.0531 (with its folds)
+PY
+
+"$proctex" rd --mesh "$bunny" --cells 600 --steps 200 --threads 1 -o "$dir/t1.ply" 2>/dev/null
+"$proctex" rd --mesh "$bunny" --cells 600 --steps 200 --threads 2 -o "$dir/t2.ply" 2>/dev/null
+cmp -s "$dir/t1.ply" "$dir/t2.ply" || fail "threads change the cells"
+"$proctex" rd --mesh "$bunny" --cells 600 --steps 200 --model gray-scott --preset spots --direction around-y \
+  --anisotropy 1.5,0.75 --laplacian fv -o "$dir/gs.ply" 2>/dev/null || fail "gray-scott, directed, fv"
+
+# The renderer reads the cells as a surface field.
+"$proctex" render "$examples/textures/rd_spots.ptl" --object "$bunny" --field "$dir/cells.ply:b" --size 64x64 \
+  -o "$dir/spots.png" 2>/dev/null || fail "render --field"
+[ -s "$dir/spots.png" ] || fail "render --field wrote nothing"
+expect_error 2 "the texture reads the surface field 'b', but the object carries none of that name" \
+  render "$examples/textures/rd_spots.ptl" --object "$bunny" -o "$dir/out/x.png"
+expect_error 2 "cells.ply has no vertex property 'q' (it has a, b, area)" \
+  render "$examples/textures/rd_spots.ptl" --object "$bunny" --field "b=$dir/cells.ply:q" -o "$dir/out/x.png"
+expect_error 2 "the texture has no surface field input 'a'" \
+  render "$examples/textures/rd_spots.ptl" --object "$bunny" --field "$dir/cells.ply:b" --field "$dir/cells.ply:a" \
+  -o "$dir/out/x.png"
+expect_error 2 "--field nothing: expected CELLS.ply:PROPERTY" \
+  render "$examples/textures/rd_spots.ptl" --object "$bunny" --field nothing -o "$dir/out/x.png"
+
+# Bad input.
+expect_error 2 "on a mesh the output is the cells as a PLY file" rd --mesh "$bunny" -o "$dir/out/x.png"
+expect_error 2 "give --direction too" rd --mesh "$bunny" --anisotropy 2,1 -o "$dir/out/x.ply"
+expect_error 2 "--direction sideways: give along-x|y|z, around-x|y|z or a PTL texture" \
+  rd --mesh "$bunny" --direction sideways --anisotropy 2,1 --cells 100 --steps 1 -o "$dir/out/x.ply"
+expect_error 2 "on a mesh the map is a PTL texture" rd --mesh "$bunny" --diffusion-map map.png -o "$dir/out/x.ply"
+expect_error 2 "a start from an image needs a grid" rd --mesh "$bunny" --init "$bunny" --cells 100 -o "$dir/out/x.ply"
+expect_error 2 "--laplacian cot: unknown Laplacian (use turk or fv)" rd --mesh "$bunny" --laplacian cot -o "$dir/out/x.ply"
+expect_error 2 "--cells 2: give 4 to" rd --mesh "$bunny" --cells 2 -o "$dir/out/x.ply"
+expect_error 2 "nothing.ply" rd --mesh "$dir/nothing.ply" -o "$dir/out/x.ply"
+# Three triangles on one edge, of five edges: not a surface.
+printf 'OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n' >"$dir/fin.off"
+expect_error 2 "fin.off: not a surface: 1 of its 7 edges are shared by three or more triangles" \
+  rd --mesh "$dir/fin.off" -o "$dir/out/x.ply"
+
+[ "$failures" -eq 0 ] || exit 1
+echo "rd_surface_test: all passed"

@@ -21,3 +21,8 @@ target_compile_definitions(ptl_bench PRIVATE PROCTEX_EXAMPLES_DIR="${PROJECT_SOU
 # Reaction-diffusion against the machine's copy bandwidth; the NumPy baseline is rd_numpy.py.
 add_executable(rd_bench rd_bench.cpp)
 target_link_libraries(rd_bench PRIVATE proctex::rd benchmark::benchmark proctex_options)
+
+# Baking into a mesh's UV atlas against baking over a grid (texture/atlas.h).
+add_executable(atlas_bench atlas_bench.cpp)
+target_link_libraries(atlas_bench PRIVATE proctex::texture benchmark::benchmark proctex_options)
+target_compile_definitions(atlas_bench PRIVATE PROCTEX_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/textures")

@@ -1,5 +1,6 @@
 // proctex bake TEX.ptl -o OUT --size WxH [--region x0,y0,x1,y1] [--set NAME=VALUE]... [--spp N]
-//   [--tileable] [--threads N]; or --points FILE|- to print r g b a per point.
+//   [--tileable] [--threads N]; or --points FILE|- to print r g b a per point; or
+//   --mesh MESH [--gutter N] to bake into the mesh's UV atlas (texture/atlas.h).
 // proctex run-ir FILE.ir takes the same options and runs IR text without the PTL front end.
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,8 @@
 #include "cli/texture_loading.h"
 #include "proctex/base/error.h"
 #include "proctex/image/image_io.h"
+#include "proctex/mesh/mesh_io.h"
+#include "proctex/texture/atlas.h"
 #include "proctex/texture/bake.h"
 #include "proctex/texture/parameters.h"
 #include "proctex/texture/points.h"
@@ -24,7 +27,8 @@ namespace proctex::cli {
 namespace {
 
 struct BakeArgs {
-  std::string path, output, points;
+  std::string path, output, points, mesh;
+  int gutter = 4;
   std::string size = "512x512";
   std::string region = "0,0,1,1";
   std::vector<std::string> settings;
@@ -65,6 +69,41 @@ void print_points(const texture::Texture& texture, const vm::ParameterValues& pa
   std::cout << out.str();
 }
 
+// --mesh: the texture baked into the mesh's UV atlas.
+void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues& parameters,
+                     const BakeArgs& a, Size size) {
+  texture::AtlasOptions options;
+  options.width = size.width;
+  options.height = size.height;
+  options.spp = a.spp;
+  options.gutter = a.gutter;
+  options.threads = a.threads;
+  options.time = a.time;
+  options.max_iterations = a.max_iterations;
+  options.reference = a.reference;
+  try {
+    texture::check_atlas_options(options);
+  } catch (const UserError& e) {
+    throw UserError(std::string("--") + e.what());  // "size 0x8: ..." names the option
+  }
+  const mesh::TriangleMesh mesh = mesh::load_mesh(a.mesh);
+  if (mesh.uv.empty())
+    throw UserError(a.mesh + ": the mesh has no texture coordinates (uv); bake --mesh needs a UV atlas");
+  const auto start = std::chrono::steady_clock::now();
+  const texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  image::write_image(atlas.image, a.output);
+  const double texels = static_cast<double>(size.width) * size.height;
+  std::fprintf(stderr, "%s: %dx%d atlas of %s (%zu triangles, %.1f%% of texels covered), %d spp, %.3f s, %.1f Mtexels/s\n",
+               a.output.c_str(), size.width, size.height, a.mesh.c_str(), mesh.triangles.size(),
+               100.0 * static_cast<double>(atlas.covered_texels) / texels, a.spp * a.spp, seconds,
+               texels / seconds * 1e-6);
+  if (atlas.overlapping_samples > 0)
+    std::fprintf(stderr, "%s: warning: %zu samples lie in more than one UV triangle (overlapping uv); each takes the lowest-numbered triangle\n",
+                 a.mesh.c_str(), atlas.overlapping_samples);
+}
+
 void run_bake(const BakeArgs& a) {
   if (a.points.empty() && a.output.empty()) throw UserError("give -o OUTPUT or --points FILE");
   if (!a.points.empty() && !a.output.empty())
@@ -75,6 +114,7 @@ void run_bake(const BakeArgs& a) {
   if (!a.points.empty()) return print_points(*texture, parameters, a);
 
   const Size size = parse_size("--size", a.size);
+  if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size);
   const std::vector<float> region = parse_floats("--region", a.region, 4, 4);
   texture::BakeOptions options;
   options.width = size.width;
@@ -100,19 +140,33 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
   cmd->add_option("TEXTURE", a.path, what)->required();
   CLI::Option* output = cmd->add_option("-o,--output", a.output, "image to write (.png, .exr, .npy)");
   cmd->add_option("--size", a.size, "image size WxH")->capture_default_str();
-  cmd->add_option("--region", a.region, "x0,y0,x1,y1: the part of the plane z = 0 to bake")
-      ->capture_default_str();
+  CLI::Option* region =
+      cmd->add_option("--region", a.region, "x0,y0,x1,y1: the part of the plane z = 0 to bake")
+          ->capture_default_str();
   cmd->add_option("--set", a.settings, "NAME=VALUE: set a uniform (VALUE like 0.3 or 1,0.3,0.2)");
   cmd->add_option("--spp", a.spp, "N: N x N stratified samples per pixel, box-filtered")
       ->capture_default_str();
-  cmd->add_flag("--tileable", a.tileable, "set the input `tile` to the region's size");
+  CLI::Option* tileable =
+      cmd->add_flag("--tileable", a.tileable, "set the input `tile` to the region's size");
   cmd->add_option("--threads", a.threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--time", a.time, "the input `time`")->capture_default_str();
   cmd->add_option("--max-iterations", a.max_iterations,
                   "a loop running more iterations than this is an error")
       ->capture_default_str();
-  cmd->add_option("--points", a.points, "evaluate at points x y z (a file, or - for stdin)")
-      ->excludes(output);
+  CLI::Option* points =
+      cmd->add_option("--points", a.points, "evaluate at points x y z (a file, or - for stdin)")
+          ->excludes(output);
+  CLI::Option* mesh =
+      cmd->add_option("--mesh", a.mesh,
+                      "bake into this mesh's UV atlas (OBJ, PLY, glTF, ...): each texel shaded at "
+                      "its surface point")
+          ->excludes(region)
+          ->excludes(tileable)
+          ->excludes(points);
+  cmd->add_option("--gutter", a.gutter,
+                  "N: with --mesh, rings of texels around the atlas's charts filled from their edge")
+      ->capture_default_str()
+      ->needs(mesh);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
 }
 

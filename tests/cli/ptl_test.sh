@@ -41,6 +41,11 @@ cmp -s "$dir/a.npy" "$dir/b.npy" || fail "run-ir gives other bits than bake"
   fail "info: $("$proctex" info "$examples/brick2.ptl")"
 "$proctex" info --json "$examples/brick.ptl" | grep -q '"MCposition"\|"P"' || fail "info --json inputs"
 "$proctex" info --json "$examples/water.ptl" | grep -q '"role": "normal"' || fail "info --json outputs"
+# A surface field (a float input that is not built in) is listed among the inputs.
+printf 'in float b;\nvarying vec3 P;\nvoid main() { gl_FragColor = vec4(b, P.x, 0.0, 1.0); }\n' >"$dir/f.ptl"
+"$proctex" info "$dir/f.ptl" | grep -q 'inputs:   P, b (surface field)' || fail "info fields: $("$proctex" info "$dir/f.ptl")"
+"$proctex" info --json "$dir/f.ptl" | tr -d ' \n' | grep -q '"fields":\["b"\]' || fail "info --json fields"
+"$proctex" ir "$dir/f.ptl" | grep -q '^field %[0-9]*:f b$' || fail "ir lacks the field line"
 
 # Bad programs: every error, with file:line:col, the source line and a caret; exit 1.
 cat >"$dir/bad.ptl" <<'PTL'
@@ -87,6 +92,46 @@ printf '%%0:f = fsqrt %%1\n' >"$dir/bad.ir"
 expect_failure 1 "bad.ir:1:8: error: unknown op 'fsqrt'" run-ir "$dir/bad.ir" --size 8x8 -o "$dir/out/x.png"
 printf '1 2\n' >"$dir/p.txt"
 expect_error 2 "p.txt:1: expected 3 coordinates" bake "$examples/marble.ptl" --points "$dir/p.txt"
+
+# bake --mesh: into a mesh's UV atlas (a square whose uv fill the left half of the atlas).
+cat >"$dir/quad.obj" <<'OBJ'
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+vt 0 0
+vt 0.5 0
+vt 0.5 1
+vt 0 1
+f 1/1 2/2 3/3
+f 1/1 3/3 4/4
+OBJ
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$dir/nouv.obj"
+png_size() { od -An -tx1 -j16 -N8 "$1" | tr -d ' \n'; }
+"$proctex" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --size 64x32 --gutter 2 -o "$dir/atlas.png" \
+  2>"$dir/stderr" || fail "bake --mesh: $(cat "$dir/stderr")"
+[ "$(png_size "$dir/atlas.png")" = "0000004000000020" ] || fail "atlas PNG size $(png_size "$dir/atlas.png"), want 64x32"
+[ "$(od -An -tu1 -j25 -N1 "$dir/atlas.png" | tr -d ' ')" = 6 ] || fail "atlas PNG is not RGBA"
+grep -q "atlas of .*quad.obj (2 triangles, 50.0% of texels covered)" "$dir/stderr" || fail "bake --mesh said: $(cat "$dir/stderr")"
+"$proctex" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --size 16x16 --spp 2 --set Frequency=5 -o "$dir/atlas.exr" \
+  2>/dev/null || fail "bake --mesh to EXR"
+# The left half is the mesh, the next 2 columns its gutter (opaque), the rest alpha 0.
+"$proctex" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --size 16x4 --gutter 2 -o "$dir/atlas.npy" 2>/dev/null ||
+  fail "bake --mesh to .npy"
+/usr/bin/python3 - "$dir/atlas.npy" <<'PY' || fail "atlas alpha: not 1 on the mesh and its gutter, 0 beyond"
+import sys
+import numpy as np
+a = np.load(sys.argv[1])[:, :, 3]
+sys.exit(0 if a.shape == (4, 16) and (a[:, :10] == 1).all() and (a[:, 10:] == 0).all() else 1)
+PY
+expect_error 2 "nouv.obj: the mesh has no texture coordinates (uv); bake --mesh needs a UV atlas" \
+  bake "$examples/marble.ptl" --mesh "$dir/nouv.obj" --size 16x16 -o "$dir/out/x.png"
+expect_error 2 "missing.obj" bake "$examples/marble.ptl" --mesh "$dir/missing.obj" --size 16x16 -o "$dir/out/x.png"
+expect_error 2 "^proctex: error: --size .20000x20000.: width and height must be" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --size 20000x20000 -o "$dir/out/x.png"
+expect_error 2 "--spp 0" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --spp 0 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--gutter -1" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --gutter -1 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--gutter.*--mesh" bake "$examples/marble.ptl" --gutter 2 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--region.*--mesh\|--mesh.*--region" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --region 0,0,2,2 -o "$dir/out/x.png"
 
 [ "$failures" -eq 0 ] && echo "ptl cli: all passed"
 exit $((failures > 0))

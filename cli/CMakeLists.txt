@@ -11,6 +11,7 @@ add_executable(proctex
   rd_command.cpp
   rd_options.cpp
   rd_surface.cpp
+  field_options.cpp
   cell_textures.cpp
   render_command.cpp
   spectrum_command.cpp

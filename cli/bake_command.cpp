@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/field_options.h"
 #include "cli/noise_options.h"
 #include "cli/point_file.h"
 #include "cli/texture_loading.h"
@@ -28,6 +29,7 @@ namespace {
 
 struct BakeArgs {
   std::string path, output, points, mesh;
+  std::vector<std::string> fields;
   int gutter = 4;
   std::string size = "512x512";
   std::string region = "0,0,1,1";
@@ -89,6 +91,20 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   const mesh::TriangleMesh mesh = mesh::load_mesh(a.mesh);
   if (mesh.uv.empty())
     throw UserError(a.mesh + ": the mesh has no texture coordinates (uv); bake --mesh needs a UV atlas");
+  // Surface fields (the cells of proctex rd --mesh on this mesh), read at each texel's point.
+  std::vector<surface::FieldRequest> requests;
+  for (const std::string& text : a.fields) requests.push_back(parse_field(text));
+  const std::vector<std::string> inputs = texture.field_inputs();
+  const std::vector<surface::BoundField> fields = surface::load_fields(requests, inputs);
+  const std::string missing = surface::missing_field(fields, inputs);
+  if (!missing.empty())
+    throw UserError(a.path + ": the texture reads the surface field '" + missing + "'; give --field CELLS.ply:" + missing);
+  for (const surface::BoundField& f : fields) options.fields.push_back(f.input);
+  if (!fields.empty())
+    options.fill_fields = [&fields](const texture::SurfaceBatch& points, std::span<float* const> planes) {
+      for (std::size_t f = 0; f < fields.size(); ++f)
+        fields[f].cells->sample(fields[f].values, points.count, points.P, points.N, planes[f]);
+    };
   const auto start = std::chrono::steady_clock::now();
   const texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
   const double seconds =
@@ -166,6 +182,10 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
   cmd->add_option("--gutter", a.gutter,
                   "N: with --mesh, rings of texels around the atlas's charts filled from their edge")
       ->capture_default_str()
+      ->needs(mesh);
+  cmd->add_option("--field", a.fields,
+                  "[INPUT=]CELLS.ply:PROPERTY: with --mesh, a surface field for the texture's `in float "
+                  "INPUT;` (e.g. the cells of proctex rd --mesh on the same mesh)")
       ->needs(mesh);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/field_options.h"
 #include "cli/noise_options.h"
 #include "cli/progress.h"
 #include "cli/texture_loading.h"
@@ -38,26 +39,6 @@ std::string lower_extension(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
-}
-
-// --field [INPUT=]CELLS.ply:PROPERTY: the texture's field input INPUT (default: PROPERTY).
-render::FieldSource parse_field(const std::string& text) {
-  render::FieldSource field;
-  std::string rest = text;
-  const auto equals = rest.find('=');
-  if (equals != std::string::npos) {
-    field.input = rest.substr(0, equals);
-    rest = rest.substr(equals + 1);
-  }
-  const auto colon = rest.rfind(':');
-  if (colon == std::string::npos || colon + 1 == rest.size() || colon == 0)
-    throw UserError("--field " + text + ": expected CELLS.ply:PROPERTY (e.g. spots.ply:b), or INPUT=CELLS.ply:PROPERTY");
-  field.path = rest.substr(0, colon);
-  field.property = rest.substr(colon + 1);
-  if (field.input.empty()) field.input = field.property;
-  if (!std::filesystem::is_regular_file(field.path))
-    throw UserError("--field " + text + ": file not found: '" + field.path + "'");
-  return field;
 }
 
 // The object on a ground plane under the default camera and light (the benchmark

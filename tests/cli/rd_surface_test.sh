@@ -59,6 +59,36 @@ expect_error 2 "the texture has no surface field input 'a'" \
 expect_error 2 "--field nothing: expected CELLS.ply:PROPERTY" \
   render "$examples/textures/rd_spots.ptl" --object "$bunny" --field nothing -o "$dir/out/x.png"
 
+# bake --mesh --field: the cells baked into a UV atlas (a UV sphere written here).
+/usr/bin/python3 - "$dir/ball.obj" <<'PY'
+import math, sys
+rings, segs, out = 16, 32, []
+for r in range(rings + 1):
+    for s in range(segs + 1):
+        t, p = math.pi * r / rings, 2 * math.pi * s / segs
+        out.append('v %f %f %f' % (math.sin(t) * math.cos(p), math.cos(t), math.sin(t) * math.sin(p)))
+        out.append('vt %f %f' % (s / segs, 1 - r / rings))
+at = lambda r, s: r * (segs + 1) + s + 1
+for r in range(rings):
+    for s in range(segs):
+        a, b, c, d = at(r, s), at(r + 1, s), at(r + 1, s + 1), at(r, s + 1)
+        if r > 0: out.append('f %d/%d %d/%d %d/%d' % (a, a, d, d, c, c))
+        if r < rings - 1: out.append('f %d/%d %d/%d %d/%d' % (a, a, c, c, b, b))
+open(sys.argv[1], 'w').write('\n'.join(out) + '\n')
+PY
+"$proctex" rd --mesh "$dir/ball.obj" --cells 1500 --steps 3000 -o "$dir/ball.ply" 2>/dev/null || fail "rd on the ball"
+"$proctex" bake "$examples/textures/rd_spots.ptl" --mesh "$dir/ball.obj" --field "$dir/ball.ply:b" --size 128x64 \
+  -o "$dir/atlas.npy" 2>/dev/null || fail "bake --mesh --field"
+/usr/bin/python3 - "$dir/atlas.npy" <<'PY' || fail "the baked atlas shows no spots"
+import sys, numpy as np
+a = np.load(sys.argv[1])
+assert a.shape == (64, 128, 4), a.shape
+lum = a[..., :3].mean(axis=2)[a[..., 3] > 0]
+assert (lum < 0.2).mean() > 0.03 and (lum > 0.6).mean() > 0.3, ((lum < 0.2).mean(), (lum > 0.6).mean())
+PY
+expect_error 2 "rd_spots.ptl: the texture reads the surface field 'b'; give --field CELLS.ply:b" \
+  bake "$examples/textures/rd_spots.ptl" --mesh "$dir/ball.obj" --size 16x16 -o "$dir/out/x.png"
+
 # Bad input.
 expect_error 2 "on a mesh the output is the cells as a PLY file" rd --mesh "$bunny" -o "$dir/out/x.png"
 expect_error 2 "give --direction too" rd --mesh "$bunny" --anisotropy 2,1 -o "$dir/out/x.ply"

@@ -8,6 +8,7 @@
 
 #include "proctex/base/transform.h"
 #include "proctex/base/vec.h"
+#include "proctex/surface/field_files.h"
 
 namespace proctex::render {
 
@@ -64,14 +65,9 @@ struct Material {
 };
 
 // A surface field an object carries (values at cells, e.g. `proctex rd --mesh` output), given
-// to its texture as the field input `input` (`in float b;`), looked up at the rest point by
-// Turk's weighted sum (surface/field.h).
-struct FieldSource {
-  std::string input;     // the texture's field input
-  std::string path;      // a PLY file whose vertices carry the values
-  std::string property;  // the vertex property that holds them
-  std::string origin;    // where it was written, "FILE:LINE:COL: KEY", or empty (--field)
-};
+// to its texture as a field input (`in float b;`), looked up at the rest point by Turk's
+// weighted sum (surface/field.h).
+using FieldSource = surface::FieldRequest;
 
 struct Object {
   std::string name;

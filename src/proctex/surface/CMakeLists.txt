@@ -7,6 +7,8 @@ add_library(proctex_surface
   cells.cpp
   laplacian.cpp
   field.cpp
+  field_files.cpp
+  field_files.cpp
   cell_ply.cpp
   pipeline.cpp
   retile.cpp)

@@ -10,7 +10,7 @@
 #include "proctex/base/transform.h"
 #include "proctex/mesh/mesh.h"
 #include "proctex/render/scene.h"
-#include "proctex/surface/field.h"
+#include "proctex/surface/field_files.h"
 #include "proctex/texture/texture.h"
 #include "proctex/vm/parameter_values.h"
 
@@ -27,14 +27,6 @@ struct PreparedTexture {
   bool has_output[kMaterialOutputCount] = {};
   bool has_normal = false;  // writes Nout
   bool has_height = false;  // writes `out float height`: bump mapping from its gradient
-};
-
-// A surface field given to a texture's field input: cells in the object's space (fitted like its
-// mesh) and which of their values.
-struct PreparedField {
-  std::string input;
-  std::shared_ptr<const surface::CellSamples> cells;
-  int values = 0;
 };
 
 struct PreparedObject {
@@ -54,7 +46,7 @@ struct PreparedObject {
   // A mesh fitted for --object: object-space points are p * fit_scale + fit_offset of the file's.
   float fit_scale = 1.0f;
   Vec3f fit_offset{};
-  std::vector<PreparedField> fields;  // one per field input of the texture
+  std::vector<surface::BoundField> fields;  // one per field input of the texture
 };
 
 struct PreparedScene {

@@ -11,11 +11,14 @@ add_executable(proctex
   rd_command.cpp
   rd_options.cpp
   rd_surface.cpp
+  rd_job.cpp
   field_options.cpp
   cell_textures.cpp
   render_command.cpp
   spectrum_command.cpp
+  surface_command.cpp
+  surface_figures.cpp
   texture_loading.cpp)
 target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
-  CLI11::CLI11 nlohmann_json::nlohmann_json proctex_options)
+  CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus proctex_options)
 target_include_directories(proctex PRIVATE ${PROJECT_SOURCE_DIR})

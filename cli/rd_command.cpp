@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/noise_options.h"
 #include "cli/progress.h"
+#include "cli/rd_job.h"
 #include "cli/rd_options.h"
 #include "cli/rd_surface.h"
 #include "cli/texture_loading.h"
@@ -119,7 +120,6 @@ void run_rd(const RdArgs& a) {
 
   rd::SolverOptions options;
   options.dt = a.dt.value_or(model->default_dt());
-  options.steps = a.steps.value_or(model->default_steps(rd::Domain::grid(size.width, size.height)));
   options.boundary = parse_boundary(a.boundary);
   std::vector<AnisotropySetting> settings;
   for (const std::string& text : a.anisotropy) settings.push_back(parse_anisotropy(text));
@@ -142,24 +142,40 @@ void run_rd(const RdArgs& a) {
   }
   rd::Grid grid = model->initial_state(size.width, size.height, init, a.seed);
 
-  const rd::StepPlan plan = rd::plan_steps(*model, options);
-  if (plan.substeps > 1)
-    std::fprintf(stderr,
-                 "proctex: note: --dt %g exceeds the explicit stability limit %g for these "
-                 "diffusion rates; taking %d sub-steps of %g per step (--strict refuses instead)\n",
-                 static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
-                 static_cast<double>(plan.dt));
-
-  ProgressBar progress(a.output);
-  options.on_progress = [&](int done, int total) { progress.update(done, total); };
   if (a.frames > 0) {
     options.frame_every = a.frames;
     options.on_frame = [&](int step, const rd::Grid& g) {
       image::write_image(picture.colored(g), frame_path(a.output, step));
     };
   }
-  const rd::RunReport report = rd::simulate(*model, grid, options);
-  progress.finish();
+  const std::vector<Stage> stages = stages_of(a);
+  const rd::Domain domain = rd::Domain::grid(size.width, size.height);
+  rd::RunReport report;
+  rd::StepPlan plan;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const Stage& stage = stages[k];
+    for (const std::string& text : stage.params) {
+      const auto [name, value] = parse_param(text);
+      model->set(name, value);
+    }
+    if (stage.freeze)
+      options.frozen = frozen_cells(*stage.freeze, *model, grid.planes, std::move(options.frozen), static_cast<int>(k + 1));
+    options.steps = stage.steps.value_or(model->default_steps(domain));
+    plan = rd::plan_steps(*model, options);
+    if (plan.substeps > 1)
+      std::fprintf(stderr,
+                   "proctex: note: --dt %g exceeds the explicit stability limit %g for these "
+                   "diffusion rates; taking %d sub-steps of %g per step (--strict refuses instead)\n",
+                   static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
+                   static_cast<double>(plan.dt));
+    ProgressBar progress(stages.size() > 1 ? a.output + " stage " + std::to_string(k + 1) : a.output);
+    options.on_progress = [&](int done, int total) { progress.update(done, total); };
+    const rd::RunReport part = rd::simulate(*model, grid, options);
+    progress.finish();
+    report.steps += part.steps;
+    report.seconds += part.seconds;
+    report.cell_updates += part.cell_updates;
+  }
   if (ext == ".png")
     image::write_image(picture.colored(grid), a.output);
   else
@@ -218,7 +234,19 @@ void add_rd_command(CLI::App& app) {
                   "with --mesh: a direction field for --anisotropy AX,AY (along, across): along-x|y|z, "
                   "around-x|y|z or TEX.ptl writing `out vec3 direction`");
   cmd->add_option("--retile", a->retile, "with --mesh: also write Turk's re-tiled surface, coloured (.ply)");
-  cmd->callback([a] { run_rd(*a); });
+  cmd->add_option("JOB", a->job, "a job file (.toml) describing the run, e.g. a cascade in stages (docs/rd.md)");
+  cmd->callback([a, cmd] {
+    if (a->job.empty()) return run_rd(*a);
+    for (const CLI::Option* option : cmd->get_options())
+      if (option->count() > 0 && option->get_name() != "JOB" && option->get_name() != "--threads" &&
+          option->get_name() != "--output")
+        throw UserError(a->job + ": a job file sets the run's options itself (only --threads and -o may be added; " +
+                        option->get_name() + " was given)");
+    RdArgs job = read_rd_job(a->job);
+    job.threads = a->threads;
+    if (!a->output.empty()) job.output = a->output;
+    run_rd(job);
+  });
 }
 
 }  // namespace proctex::cli

@@ -105,6 +105,29 @@ std::vector<float> load_diffusion_scale(const DiffusionMapSpec& spec, int width,
   return scale;
 }
 
+std::vector<Stage> stages_of(const RdArgs& args) {
+  if (!args.stages.empty()) return args.stages;
+  Stage one;
+  one.steps = args.steps;
+  return {one};
+}
+
+std::vector<std::uint8_t> frozen_cells(const Freeze& freeze, const rd::Model& model,
+                                       const std::vector<std::vector<float>>& planes,
+                                       std::vector<std::uint8_t> frozen, int stage) {
+  int species = -1;
+  for (std::size_t s = 0; s < model.species().size(); ++s)
+    if (model.species()[s] == freeze.species) species = static_cast<int>(s);
+  if (species < 0)
+    throw UserError("stage " + std::to_string(stage) + ": freeze: the " + model.name() + " model has no chemical '" +
+                    freeze.species + "'");
+  const std::vector<float>& v = planes[static_cast<std::size_t>(species)];
+  frozen.resize(v.size(), 0);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (freeze.above ? v[i] > freeze.threshold : v[i] < freeze.threshold) frozen[i] = 1;
+  return frozen;
+}
+
 rd::Boundary parse_boundary(const std::string& text) {
   if (text == "periodic") return rd::Boundary::Periodic;
   if (text == "zero-flux") return rd::Boundary::ZeroFlux;

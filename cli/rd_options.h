@@ -10,6 +10,19 @@
 
 namespace proctex::cli {
 
+// A stage of a cascade (Turk 1991's cheetah and leopard spots): new parameter values, a number
+// of steps, and optionally cells frozen from then on where a chemical is past a threshold.
+struct Freeze {
+  std::string species;
+  float threshold = 0.0f;
+  bool above = true;  // freeze where the chemical is above (else below) the threshold
+};
+struct Stage {
+  std::vector<std::string> params;  // NAME=VALUE, as --param
+  std::optional<int> steps;         // default: the model's
+  std::optional<Freeze> freeze;
+};
+
 // `proctex rd`'s options as given.
 struct RdArgs {
   std::string model = "turing", preset, size = "256x256", output, init = "random";
@@ -24,7 +37,18 @@ struct RdArgs {
   std::string mesh, laplacian = "turk", retile, direction;
   std::size_t cells = 10000;
   int relax = -1;
+  std::string job;            // a job file (cli/rd_job.cpp) gave these
+  std::vector<Stage> stages;  // empty: one stage of --steps
 };
+
+// The stages to run: the job's, or one of --steps.
+std::vector<Stage> stages_of(const RdArgs& args);
+
+// The cells frozen after a stage's freeze (those frozen before stay frozen): one flag per cell.
+// UserError naming the stage for an unknown chemical.
+std::vector<std::uint8_t> frozen_cells(const Freeze& freeze, const rd::Model& model,
+                                       const std::vector<std::vector<float>>& planes,
+                                       std::vector<std::uint8_t> frozen, int stage);
 
 
 // "256" (square) or "WxH".

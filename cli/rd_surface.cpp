@@ -131,8 +131,6 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
 
   rd::SolverOptions options;
   options.dt = a.dt.value_or(model.default_dt());
-  options.steps = a.steps.value_or(model.default_steps(domain));
-  if (options.steps < 0) throw UserError("--steps " + std::to_string(options.steps) + ": must not be negative");
   std::vector<AnisotropySetting> settings;
   for (const std::string& text : a.anisotropy) settings.push_back(parse_anisotropy(text));
   options.anisotropy = resolve_anisotropy(settings, model.species());
@@ -151,30 +149,48 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
 
   rd::InitialState init;
   if (a.init == "spot") init.kind = rd::InitialState::Kind::Spot;
-  const rd::Grid start = model.initial_state(domain, init, a.seed);
+  rd::Grid state = model.initial_state(domain, init, a.seed);
 
-  ProgressBar progress(a.output);
-  options.on_progress = [&](int done, int total) { progress.update(done, total); };
-  auto write_cells = [&](const std::string& path, const rd::Grid& state) {
+  auto write_cells = [&](const std::string& path, const rd::Grid& g) {
     std::vector<surface::NamedValues> fields;
-    for (std::size_t s = 0; s < model.species().size(); ++s) fields.push_back({model.species()[s], &state.planes[s]});
+    for (std::size_t s = 0; s < model.species().size(); ++s) fields.push_back({model.species()[s], &g.planes[s]});
     surface::write_cells_ply(path, cells, fields, diffusion.weights);
   };
   if (a.frames > 0) {
     options.frame_every = a.frames;
     options.on_frame = [&](int step, const rd::Grid& g) { write_cells(ply_frame_path(a.output, step), g); };
   }
-  rd::CellSimulation simulation(model, cells, diffusion, start, options);
-  const rd::StepPlan& plan = simulation.plan();
-  if (plan.substeps > 1)
-    std::fprintf(stderr,
-                 "proctex: note: --dt %g exceeds the explicit stability limit %g for these cells; taking "
-                 "%d sub-steps of %g per step (--strict refuses instead)\n",
-                 static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
-                 static_cast<double>(plan.dt));
-  const rd::RunReport report = simulation.advance(options.steps);
-  progress.finish();
-  const rd::Grid& state = simulation.state();
+  const std::vector<Stage> stages = stages_of(a);
+  rd::RunReport report;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const Stage& stage = stages[k];
+    for (const std::string& text : stage.params) {
+      const auto [name, value] = parse_param(text);
+      model.set(name, value);
+    }
+    if (stage.freeze)
+      options.frozen = frozen_cells(*stage.freeze, model, state.planes, std::move(options.frozen), static_cast<int>(k + 1));
+    options.steps = stage.steps.value_or(model.default_steps(domain));
+    if (options.steps < 0) throw UserError("--steps " + std::to_string(options.steps) + ": must not be negative");
+    // The model's spacing may change between stages.
+    diffusion.weights = surface::laplacian_weights(cells, laplacian, model.spacing());
+    ProgressBar progress(stages.size() > 1 ? a.output + " stage " + std::to_string(k + 1) : a.output);
+    options.on_progress = [&](int done, int total) { progress.update(done, total); };
+    rd::CellSimulation simulation(model, cells, diffusion, state, options);
+    const rd::StepPlan& plan = simulation.plan();
+    if (plan.substeps > 1)
+      std::fprintf(stderr,
+                   "proctex: note: --dt %g exceeds the explicit stability limit %g for these cells; taking "
+                   "%d sub-steps of %g per step (--strict refuses instead)\n",
+                   static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
+                   static_cast<double>(plan.dt));
+    const rd::RunReport part = simulation.advance(options.steps);
+    progress.finish();
+    state = simulation.state();
+    report.steps += part.steps;
+    report.seconds += part.seconds;
+    report.cell_updates += part.cell_updates;
+  }
   write_cells(a.output, state);
   if (!a.retile.empty()) write_retile(a, cells, state.planes[shown]);
   const double seconds = std::max(report.seconds, 1e-9);

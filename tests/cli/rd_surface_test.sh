@@ -6,7 +6,7 @@ set -u
 proctex=$1
 examples=$2
 source "$(dirname "$0")/lib.sh"
-bunny="$examples/meshes/bunny_res4.ply"
+bunny="$(cd "$examples" && pwd)/meshes/bunny_res4.ply"
 
 "$proctex" rd --mesh "$bunny" --cells 800 --steps 2000 -o "$dir/cells.ply" --retile "$dir/retile.ply" \
   2>"$dir/log" || fail "rd --mesh: $(cat "$dir/log")"
@@ -88,6 +88,35 @@ assert (lum < 0.2).mean() > 0.03 and (lum > 0.6).mean() > 0.3, ((lum < 0.2).mean
 PY
 expect_error 2 "rd_spots.ptl: the texture reads the surface field 'b'; give --field CELLS.ply:b" \
   bake "$examples/textures/rd_spots.ptl" --mesh "$dir/ball.obj" --size 16x16 -o "$dir/out/x.png"
+
+# A cascade from a job file: on a grid, and on the bunny; -o and --threads may be added.
+cat >"$dir/grid.toml" <<'TOML'
+model = "turing"
+size = "48x48"
+output = "cascade.png"
+[[stages]]
+steps = 600
+params = { s = 0.0125 }
+[[stages]]
+steps = 300
+params = { s = 0.05 }
+freeze = { species = "b", below = 2.0 }
+TOML
+"$proctex" rd "$dir/grid.toml" 2>"$dir/log" || fail "grid job: $(cat "$dir/log")"
+[ -s "$dir/cascade.png" ] || fail "the job's output is relative to the job file"
+grep -q "turing 48x48, 900 steps" "$dir/log" || fail "grid job steps: $(cat "$dir/log")"
+sed -e "s|size = \"48x48\"|mesh = \"$bunny\"\ncells = 500|" "$dir/grid.toml" >"$dir/mesh.toml"
+"$proctex" rd "$dir/mesh.toml" -o "$dir/cascade.ply" --threads 1 2>"$dir/log" || fail "mesh job: $(cat "$dir/log")"
+grep -q "turing on 500 cells, 900 steps" "$dir/log" || fail "mesh job steps: $(cat "$dir/log")"
+printf 'model = "turing"\noutput = "x.png"\nsteps = 5\n' >"$dir/bad.toml"
+expect_error 2 "bad.toml:3:1: steps: unknown key (known: model, preset," rd "$dir/bad.toml"
+printf 'output = "x.png"\n[[stages]]\nfreeze = { species = "b", above = 1, below = 2 }\n' >"$dir/bad2.toml"
+expect_error 2 "bad2.toml:3:10: stages\[0\].freeze: give one of above = VALUE or below = VALUE" rd "$dir/bad2.toml"
+printf 'output = "x.png"\n[[stages]]\nfreeze = { species = "q", above = 1 }\n' >"$dir/bad3.toml"
+expect_error 2 "stage 1: freeze: the turing model has no chemical 'q'" rd "$dir/bad3.toml" -o "$dir/out/x.png"
+expect_error 2 "only --threads and -o may be added; --size was given" rd "$dir/grid.toml" --size 8
+printf 'model = "turing\n' >"$dir/broken.toml"
+expect_error 2 "broken.toml:1:" rd "$dir/broken.toml"
 
 # Bad input.
 expect_error 2 "on a mesh the output is the cells as a PLY file" rd --mesh "$bunny" -o "$dir/out/x.png"

@@ -114,11 +114,11 @@ class CellEngine {
     current_ = initial.planes;
     next_ = initial.planes;
     cell_ = model.cell_data(domain_, options.seed);
+    frozen_ = options.frozen;
   }
 
   double limit() const { return limit_; }
 
-  void freeze(std::vector<std::uint8_t> frozen) { frozen_ = std::move(frozen); }
 
   bool finite() const {
     std::uint32_t largest = 0;
@@ -270,6 +270,8 @@ CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& gra
       throw UserError("--anisotropy: the scales must be positive numbers");
   if (!options_.anisotropy.empty() && options_.anisotropy.size() != model.species().size())
     throw UserError("internal: anisotropy needs one entry per species");
+  if (!options_.frozen.empty() && options_.frozen.size() != graph.size())
+    throw UserError("internal: frozen cells need one flag per cell");
   if (!diffusion.direction.empty() && diffusion.direction.size() != graph.size())
     throw UserError("internal: the direction field needs one direction per cell");
   engine_ = std::make_unique<detail::CellEngine>(model, graph, diffusion, initial, options_);
@@ -278,7 +280,6 @@ CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& gra
 
 CellSimulation::~CellSimulation() = default;
 
-void CellSimulation::freeze(std::vector<std::uint8_t> frozen) { engine_->freeze(std::move(frozen)); }
 
 RunReport CellSimulation::advance(int steps) {
   RunReport report;

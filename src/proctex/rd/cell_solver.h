@@ -15,6 +15,7 @@
 //  - A diffusion map (SolverOptions::diffusion_scale, one value per cell) scales a pair by the
 //    mean of its two cells' scales, which keeps every pair symmetric (mass is conserved).
 //  - The stability limit is Gershgorin's: dt <= 2 / (2 max_i sum_j w_ij) for the fastest species.
+//  - SolverOptions::frozen cells keep their values (a cascade's settled spots).
 //  - Cells are updated in fixed chunks from the previous step's values, so the bits do not
 //    depend on the thread count.
 #include <memory>
@@ -54,9 +55,6 @@ class CellSimulation {
   RunReport advance(int steps);
   const Grid& state();
   const StepPlan& plan() const { return plan_; }
-  // Cells whose values stay as they are from now on (Turk's cascades freeze settled cells);
-  // one flag per cell, empty for none.
-  void freeze(std::vector<std::uint8_t> frozen);
 
  private:
   SolverOptions options_;

@@ -197,6 +197,36 @@ TEST(RdSurface, SlowGrayScottStartsFromPatchesAndGrowsOnTheBunny) {
   EXPECT_GT(grown, 2 * seeded);  // the spots multiplied across the surface
 }
 
+// A cascade's frozen cells keep their values, on the grid and on cells; the rest move on.
+TEST(RdSurface, FrozenCellsKeepTheirValuesOnBothDomains) {
+  std::unique_ptr<Model> model = make_turing_model();
+  auto check = [](const Grid& before, const Grid& after, const std::vector<std::uint8_t>& frozen) {
+    int moved = 0;
+    for (std::size_t s = 0; s < before.planes.size(); ++s)
+      for (std::size_t i = 0; i < frozen.size(); ++i) {
+        if (frozen[i]) ASSERT_EQ(after.planes[s][i], before.planes[s][i]) << i;
+        else moved += after.planes[s][i] != before.planes[s][i];
+      }
+    EXPECT_GT(moved, 100);
+  };
+  Grid grid = model->initial_state(48, 40, {InitialState::Kind::Spot}, 1);
+  SolverOptions options = steps(200);
+  options.frozen.assign(grid.cell_count(), 0);
+  for (std::size_t i = 0; i < grid.cell_count(); i += 3) options.frozen[i] = 1;
+  const Grid before = grid;
+  simulate(*model, grid, options);
+  check(before, grid, options.frozen);
+
+  const surface::CellGraph g = cells_of(surface::testing::uv_sphere(12, 24), 800);
+  const Grid start = model->initial_state(Domain::cells(g), {InitialState::Kind::Spot}, 1);
+  SolverOptions cell_options = steps(0);
+  cell_options.frozen.assign(g.size(), 0);
+  for (std::size_t i = 0; i < g.size(); i += 3) cell_options.frozen[i] = 1;
+  CellSimulation sim(*model, g, diffusion_for(g, *model), start, cell_options);
+  sim.advance(200);
+  check(start, sim.state(), cell_options.frozen);
+}
+
 TEST(RdSurface, AnImageStartNeedsAGrid) {
   std::unique_ptr<Model> model = make_turing_model();
   const surface::CellGraph g = cells_of(surface::testing::uv_sphere(8, 16), 200);

@@ -195,6 +195,15 @@ class Engine {
       }
     }
     fused_ = std::max(1, options.fused_steps);
+    if (!options.frozen.empty()) {
+      // Frozen cells are put back after every step, so steps cannot be fused.
+      fused_ = 1;
+      for (std::size_t i = 0; i < options.frozen.size(); ++i) {
+        if (!options.frozen[i]) continue;
+        frozen_.push_back(i);
+        for (std::size_t s = 0; s < species_; ++s) frozen_values_.push_back(grid.planes[s][i]);
+      }
+    }
     // The built-in reactions work out the plain 5-point term in their own loop.
     fused_diffusion_ = !map_ && model.reaction(Domain::grid(1, 1))->fuses_diffusion();
     for (const StencilWeights& w : weights_) fused_diffusion_ = fused_diffusion_ && !w.diagonal();
@@ -228,7 +237,10 @@ class Engine {
     return largest < 0x7f800000u;
   }
 
-  // Advances `count` (<= fused steps) sub-steps, the first at simulated time `time`.
+  // Steps per pass: the options' (frozen cells take one at a time).
+  int fused_steps() const { return fused_; }
+
+  // Advances `count` (<= fused_steps()) sub-steps, the first at simulated time `time`.
   void advance(int count, double time) {
     const std::size_t bands = static_cast<std::size_t>((height_ + band_ - 1) / band_);
     parallel_for_chunks(bands, 1, options_.threads, [&](std::size_t begin, std::size_t end) {
@@ -243,9 +255,26 @@ class Engine {
       release(std::move(ws));
     });
     std::swap(current_, next_);
+    restore_frozen();
   }
 
  private:
+  // Puts the frozen cells' values back, then refreshes the ghost cells of the rows they are in.
+  void restore_frozen() {
+    for (std::size_t k = 0; k < frozen_.size(); ++k) {
+      const int y = static_cast<int>(frozen_[k] / static_cast<std::size_t>(width_));
+      const int x = static_cast<int>(frozen_[k] % static_cast<std::size_t>(width_));
+      for (std::size_t s = 0; s < species_; ++s) current_.row(s, y)[x] = frozen_values_[k * species_ + s];
+    }
+    int last_row = -1;
+    for (std::size_t index : frozen_) {
+      const int y = static_cast<int>(index / static_cast<std::size_t>(width_));
+      if (y == last_row) continue;
+      for (std::size_t s = 0; s < species_; ++s) fill_ghosts(current_.row(s, y), width_, options_.boundary);
+      last_row = y;
+    }
+  }
+
   // The physical row of a virtual row index (bands compute rows beyond their edges).
   int physical(int r) const {
     if (options_.boundary == Boundary::Periodic) return ((r % height_) + height_) % height_;
@@ -354,6 +383,8 @@ class Engine {
   std::vector<std::vector<float>> cell_;
   const detail::RowKernels& kernels_;
   int fused_ = 8;
+  std::vector<std::size_t> frozen_;   // cell indices, row-major, ascending
+  std::vector<float> frozen_values_;  // species_ per frozen cell
   bool fused_diffusion_ = false;
   int band_ = 64;
   std::mutex pool_mutex_;
@@ -396,6 +427,8 @@ StepPlan plan_steps(const Model& model, const SolverOptions& options) {
 Simulation::Simulation(const Model& model, const Grid& initial, SolverOptions options)
     : model_(model), options_(std::move(options)), grid_(initial) {
   check_options(options_, initial.width, initial.height);
+  if (!options_.frozen.empty() && options_.frozen.size() != initial.cell_count())
+    throw UserError("internal: frozen cells need one flag per cell");
   if (initial.planes.size() != model.species().size())
     throw UserError("internal: the grid does not belong to the " + model.name() + " model");
   plan_ = plan_steps(model, options_);
@@ -411,7 +444,7 @@ RunReport Simulation::advance(int steps) {
   report.steps = steps;
   const long long substeps = static_cast<long long>(steps) * plan_.substeps;
   const long long frame = static_cast<long long>(options_.frame_every) * plan_.substeps;
-  const long long fused = std::max(1, options_.fused_steps);
+  const long long fused = engine_->fused_steps();
   // Check for blow-up (and report progress) about every 2% of the run, but not so often that
   // the scan over the grid costs much (every 64 sub-steps at most, every 4096 at least).
   const long long check_every = std::clamp<long long>(substeps / 50, 64, 4096);

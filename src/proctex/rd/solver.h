@@ -39,6 +39,9 @@ struct SolverOptions {
   Boundary boundary = Boundary::Periodic;
   std::vector<Anisotropy> anisotropy;   // per species (empty: isotropic for every species)
   std::vector<float> diffusion_scale;   // per cell, width * height, all > 0 (empty: 1)
+  // Cells that keep their starting values (a cascade's settled spots); one flag per cell, or
+  // empty. Freezing takes one step per pass over the grid.
+  std::vector<std::uint8_t> frozen;
   bool strict = false;                  // refuse a dt above the stability limit
   int threads = 0;                      // 0: all hardware threads
   int fused_steps = 8;                  // steps per pass over the grid

@@ -21,7 +21,7 @@ namespace {
 // Cells per chunk: a chunk is one "row" for the reaction kernels, and the unit of parallel work.
 constexpr std::size_t kChunk = 1024;
 // Planes of the padded neighbour table: relaxed cells have 4 to 9 neighbours (6 on average).
-constexpr std::uint32_t kMaxDegree = 10;
+constexpr std::uint32_t kMaxDegree = 7;
 
 // The anisotropy scale of each pair for (ax, ay) along and across the direction field.
 std::vector<float> anisotropy_scale(const surface::CellGraph& g, const std::vector<Vec3f>& dir,
@@ -153,34 +153,44 @@ class CellEngine {
     for (std::size_t c = 0; c < cell_.size() && c < 2; ++c) row.cell[c] = cell_[c].data() + b;
     const bool overflow = overflow_offsets_[e] != overflow_offsets_[b];
     for (std::size_t s = 0; s < species_; ++s) {
-      const std::size_t a = species_array_[s];
       const float* C = current_[s].data();
-      float* lap = ws.lap.data() + s * kChunk;
-      const float rate = rate_[s];
+      row.mid[s] = C + b;
+      row.up[s] = row.down[s] = row.mid[s];
+      row.lap[s] = ws.lap.data() + s * kChunk;
+      row.out[s] = next_[s].data() + b;
+    }
+    // Species that share a weight array go through the kernel in pairs.
+    for (std::size_t s = 0; s < species_;) {
+      const std::size_t a = species_array_[s];
+      const bool pair = s + 1 < species_ && species_array_[s + 1] == a;
       DiffuseCells d;
       d.count = static_cast<int>(count);
       d.degree = static_cast<int>(degree_);
       d.stride = n_;
       d.nb = table_nb_.data() + b;
       d.w = table_w_[a].data() + b;
-      d.values = C;
-      d.mid = C + b;
-      d.rate = rate;
-      d.lap = lap;
+      d.species = pair ? 2 : 1;
+      for (int k = 0; k < d.species; ++k) {
+        const std::size_t sk = s + static_cast<std::size_t>(k);
+        d.values[k] = current_[sk].data();
+        d.mid[k] = current_[sk].data() + b;
+        d.rate[k] = rate_[sk];
+        d.lap[k] = ws.lap.data() + sk * kChunk;
+      }
       kernels_.diffuse_cells(d);
-      if (overflow) {
-        const float* w = arrays_[a].data();
+      s += static_cast<std::size_t>(d.species);
+    }
+    if (overflow)
+      for (std::size_t s = 0; s < species_; ++s) {
+        const float* w = arrays_[species_array_[s]].data();
+        const float* C = current_[s].data();
+        float* lap = ws.lap.data() + s * kChunk;
         for (std::size_t i = b; i < e; ++i)
           for (std::uint32_t o = overflow_offsets_[i]; o < overflow_offsets_[i + 1]; ++o) {
             const std::uint32_t k = overflow_[o];
-            lap[i - b] += rate * (w[k] * (C[nb[k]] - C[i]));
+            lap[i - b] += rate_[s] * (w[k] * (C[nb[k]] - C[i]));
           }
       }
-      row.mid[s] = C + b;
-      row.up[s] = row.down[s] = row.mid[s];
-      row.lap[s] = lap;
-      row.out[s] = next_[s].data() + b;
-    }
     ws.reaction->react(row);
     if (!frozen_.empty())
       for (std::size_t s = 0; s < species_; ++s)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "proctex/base/cpu.h"
 #include "proctex/base/transform.h"
 #include "proctex/mesh/mesh_io.h"
 #include "proctex/rd/cell_solver.h"
@@ -107,6 +108,15 @@ TEST(RdSurface, SameBitsForAnyThreadCount) {
   one.advance(300);
   two.advance(300);
   EXPECT_EQ(one.state().planes, two.state().planes);
+  // And for every instruction set the CPU has (the kernels vectorise differently).
+  const Isa saved = active_isa();
+  for (Isa isa : {Isa::Generic, Isa::Avx2, Isa::Avx512}) {
+    if (set_active_isa(isa) != isa) continue;
+    CellSimulation other(*model, g, diffusion_for(g, *model), start, steps(0, 1));
+    other.advance(300);
+    EXPECT_EQ(other.state().planes, one.state().planes) << isa_name(isa);
+  }
+  set_active_isa(saved);
 }
 
 // Turing's spots on a sphere have the density (spots per cell) that the grid gives at the same

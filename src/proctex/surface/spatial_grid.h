@@ -28,10 +28,12 @@ class SpatialGrid {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const std::uint32_t b = bucket(cx + dx, cy + dy, cz + dz);
-          const std::array<int, 3> want{cx + dx, cy + dy, cz + dz};
+          const int wx = cx + dx, wy = cy + dy, wz = cz + dz;
           for (std::uint32_t k = starts_[b]; k < starts_[b + 1]; ++k) {
             // Two of the 27 cells may share a bucket; a point is visited from its own cell only.
-            if (cells_[k] != want) continue;
+            // (Compared by hand: std::array's operator== is a call to memcmp.)
+            const std::array<int, 3>& at = cells_[k];
+            if (at[0] != wx || at[1] != wy || at[2] != wz) continue;
             const std::uint32_t i = order_[k];
             const Vec3f d = points_[i] - p;
             const float d2 = dot(d, d);

@@ -59,16 +59,19 @@ struct ReactRow {
 // plane k holds every cell's k-th neighbour, unused slots pointing at the cell itself with
 // weight 0): lap[i] = rate * sum_k w_k[i] (C[nb_k[i]] - C[i]), summed in k order whatever the
 // instruction set, so the bits do not depend on it.
+// Up to two species that share the weights (differing only by their rate) are done in one pass,
+// which reads the table once.
 struct DiffuseCells {
   int count = 0;                      // cells in the span
   int degree = 0;                     // planes
   std::size_t stride = 0;             // from plane k to plane k + 1
   const std::uint32_t* nb = nullptr;  // at the span's first cell (plane 0)
   const float* w = nullptr;           // likewise
-  const float* values = nullptr;      // C, the whole domain
-  const float* mid = nullptr;         // C at the span's first cell
-  float rate = 0.0f;
-  float* lap = nullptr;               // out: [0, count)
+  int species = 1;                    // 1 or 2
+  const float* values[2] = {};        // C, the whole domain
+  const float* mid[2] = {};           // C at the span's first cell
+  float rate[2] = {};
+  float* lap[2] = {};                 // out: [0, count)
 };
 
 }  // namespace proctex::rd::detail

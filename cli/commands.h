@@ -15,5 +15,6 @@ void add_info_command(CLI::App& app);
 void add_ir_command(CLI::App& app);
 void add_rd_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_surface_command(CLI::App& app);
 
 }  // namespace proctex::cli

@@ -23,3 +23,6 @@ set_tests_properties(cli.render PROPERTIES LABELS quick)
 add_test(NAME cli.rd_surface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rd_surface_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli.rd_surface PROPERTIES LABELS quick)
+add_test(NAME cli.surface
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/surface_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli.surface PROPERTIES LABELS quick)

@@ -26,3 +26,8 @@ target_link_libraries(rd_bench PRIVATE proctex::rd benchmark::benchmark proctex_
 add_executable(atlas_bench atlas_bench.cpp)
 target_link_libraries(atlas_bench PRIVATE proctex::texture benchmark::benchmark proctex_options)
 target_compile_definitions(atlas_bench PRIVATE PROCTEX_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/textures")
+
+# The surface pipeline (placement, relaxation, cells) and reaction-diffusion on its cells
+# against the grid solver, in the same run; the SciPy baseline is rd_surface_scipy.py.
+add_executable(surface_bench surface_bench.cpp)
+target_link_libraries(surface_bench PRIVATE proctex::rd proctex::surface proctex_options)

@@ -151,7 +151,7 @@ class CellEngine {
     row.first = b;
     row.time = static_cast<float>(time);
     for (std::size_t c = 0; c < cell_.size() && c < 2; ++c) row.cell[c] = cell_[c].data() + b;
-    const bool overflow = overflow_offsets_[e] != overflow_offsets_[b];
+    const std::uint32_t overflow_begin = overflow_offsets_[b], overflow_end = overflow_offsets_[e];
     for (std::size_t s = 0; s < species_; ++s) {
       const float* C = current_[s].data();
       row.mid[s] = C + b;
@@ -180,17 +180,15 @@ class CellEngine {
       kernels_.diffuse_cells(d);
       s += static_cast<std::size_t>(d.species);
     }
-    if (overflow)
-      for (std::size_t s = 0; s < species_; ++s) {
-        const float* w = arrays_[species_array_[s]].data();
-        const float* C = current_[s].data();
-        float* lap = ws.lap.data() + s * kChunk;
-        for (std::size_t i = b; i < e; ++i)
-          for (std::uint32_t o = overflow_offsets_[i]; o < overflow_offsets_[i + 1]; ++o) {
-            const std::uint32_t k = overflow_[o];
-            lap[i - b] += rate_[s] * (w[k] * (C[nb[k]] - C[i]));
-          }
+    for (std::size_t s = 0; s < species_ && overflow_begin != overflow_end; ++s) {
+      const float* w = arrays_[species_array_[s]].data();
+      const float* C = current_[s].data();
+      float* lap = ws.lap.data() + s * kChunk;
+      for (std::uint32_t o = overflow_begin; o < overflow_end; ++o) {
+        const std::uint32_t i = overflow_cell_[o], k = overflow_[o];
+        lap[i - b] += rate_[s] * (w[k] * (C[nb[k]] - C[i]));
       }
+    }
     ws.reaction->react(row);
     if (!frozen_.empty())
       for (std::size_t s = 0; s < species_; ++s)
@@ -214,7 +212,10 @@ class CellEngine {
         table_nb_[slot] = k < count ? graph_.neighbours[first + k] : static_cast<std::uint32_t>(i);
         for (std::size_t a = 0; a < arrays_.size(); ++a) table_w_[a][slot] = k < count ? arrays_[a][first + k] : 0.0f;
       }
-      for (std::uint32_t k = degree_; k < count; ++k) overflow_.push_back(first + k);
+      for (std::uint32_t k = degree_; k < count; ++k) {
+        overflow_.push_back(first + k);
+        overflow_cell_.push_back(static_cast<std::uint32_t>(i));
+      }
       overflow_offsets_[i + 1] = static_cast<std::uint32_t>(overflow_.size());
     }
   }
@@ -255,6 +256,7 @@ class CellEngine {
   std::vector<std::uint32_t> table_nb_;            // degree_ planes of n_
   std::vector<std::vector<float>> table_w_;        // per weight array, likewise
   std::vector<std::uint32_t> overflow_offsets_, overflow_;  // CSR positions past degree_
+  std::vector<std::uint32_t> overflow_cell_;               // the cell of each overflow_ entry
   std::mutex pool_mutex_;
   std::vector<std::unique_ptr<Workspace>> pool_;
 };

@@ -10,6 +10,9 @@ Pipeline build_pipeline(const SurfaceMesh& mesh, const PipelineOptions& options)
   Pipeline out;
   std::vector<SurfacePoint> points = random_points(mesh, options.cells, options.seed, options.threads);
   if (options.keep_stages) out.random = points;
+  // Relaxing points in space order keeps each pass's neighbours in cache: 1.5 to 5 times faster
+  // passes, measured at 25k to 400k points (bench/surface_bench).
+  sort_spatially(points);
   RelaxOptions relax_options;
   relax_options.iterations = options.relax_iterations;
   relax_options.threads = options.threads;

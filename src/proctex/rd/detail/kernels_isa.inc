@@ -172,72 +172,41 @@ void gray_scott(const ReactRow& r, const GrayScottConstants& k) {
   r.fused ? gray_scott_row<true>(r, k) : gray_scott_row<false>(r, k);
 }
 
-// Cells, with the degree and the number of species known at compile time: the loop over cells
-// vectorises (gathers where the instruction set has them) with the neighbour loop unrolled and
-// the sums in registers. Each cell's terms are added in plane order from 0, as in the general
-// version below, so every instantiation gives the same bits.
-template <int K, int S>
-void diffuse_cells_fixed(const DiffuseCells& d) {
+// Cells: S species (1 or 2) sharing the table, all neighbour planes of a cell summed in a
+// register, in plane order from 0. The cost is the loads (the neighbour's index, its weight,
+// then its value: about 1.5 cycles a term), not arithmetic: on this project's AMD EPYC, 100k
+// cells ran at 145 Mcell-updates/s as scalar code, 132 with AVX-512 gathers and 98 with AVX2
+// gathers (GCC's own vectorisation assembles vectors from scalar loads and was slower still).
+// So every build runs it as scalar code, which also gives every build the same bits.
+template <int S>
+__attribute__((optimize("no-tree-vectorize"))) void diffuse_cells_rows(const DiffuseCells& d) {
   const std::uint32_t* __restrict nb = d.nb;
   const float* __restrict w = d.w;
-  const float* __restrict v0 = d.values[0];
-  const float* __restrict v1 = d.values[S - 1];
+  const float* v0 = d.values[0];
+  const float* v1 = d.values[S - 1];
   const float* __restrict c0 = d.mid[0];
   const float* __restrict c1 = d.mid[S - 1];
   float* __restrict l0 = d.lap[0];
   float* __restrict l1 = d.lap[S - 1];
   const float r0 = d.rate[0], r1 = d.rate[S - 1];
   const std::size_t stride = d.stride;
-  const int n = d.count;
-#pragma GCC ivdep
+  const int n = d.count, degree = d.degree;
   for (int i = 0; i < n; ++i) {
     float a0 = 0.0f, a1 = 0.0f;
     const float x0 = c0[i], x1 = c1[i];
-    for (int k = 0; k < K; ++k) {
-      const std::uint32_t j = nb[static_cast<std::size_t>(k) * stride + static_cast<std::size_t>(i)];
-      const float wk = w[static_cast<std::size_t>(k) * stride + static_cast<std::size_t>(i)];
-      a0 += wk * (v0[j] - x0);
-      if constexpr (S == 2) a1 += wk * (v1[j] - x1);
+    for (int k = 0; k < degree; ++k) {
+      const std::size_t at = static_cast<std::size_t>(k) * stride + static_cast<std::size_t>(i);
+      const float wk = w[at];
+      a0 += wk * (v0[nb[at]] - x0);
+      if constexpr (S == 2) a1 += wk * (v1[nb[at]] - x1);
     }
     l0[i] = r0 * a0;
     if constexpr (S == 2) l1[i] = r1 * a1;
   }
 }
 
-// Any degree: one neighbour plane at a time over the span.
-void diffuse_cells_any(const DiffuseCells& d) {
-  for (int s = 0; s < d.species; ++s) {
-    float* __restrict lap = d.lap[s];
-    const float* __restrict c = d.mid[s];
-    const float* __restrict values = d.values[s];
-    const int n = d.count;
-    for (int i = 0; i < n; ++i) lap[i] = 0.0f;
-    for (int k = 0; k < d.degree; ++k) {
-      const std::uint32_t* __restrict nb = d.nb + static_cast<std::size_t>(k) * d.stride;
-      const float* __restrict w = d.w + static_cast<std::size_t>(k) * d.stride;
-#pragma GCC ivdep
-      for (int i = 0; i < n; ++i) lap[i] += w[i] * (values[nb[i]] - c[i]);
-    }
-    const float rate = d.rate[s];
-#pragma GCC ivdep
-    for (int i = 0; i < n; ++i) lap[i] *= rate;
-  }
-}
-
-template <int S>
-void diffuse_cells_species(const DiffuseCells& d) {
-  switch (d.degree) {
-    case 6: return diffuse_cells_fixed<6, S>(d);
-    case 7: return diffuse_cells_fixed<7, S>(d);
-    case 8: return diffuse_cells_fixed<8, S>(d);
-    case 9: return diffuse_cells_fixed<9, S>(d);
-    case 10: return diffuse_cells_fixed<10, S>(d);
-    default: return diffuse_cells_any(d);
-  }
-}
-
 void diffuse_cells(const DiffuseCells& d) {
-  d.species == 2 ? diffuse_cells_species<2>(d) : diffuse_cells_species<1>(d);
+  d.species == 2 ? diffuse_cells_rows<2>(d) : diffuse_cells_rows<1>(d);
 }
 
 }  // namespace

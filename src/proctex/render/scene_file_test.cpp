@@ -262,6 +262,32 @@ TEST_F(SceneFileFiles, MissingFileNamesTheFileLineAndKey) {
             path + ":3:8: objects[0].file: file not found: '" + in_dir("scenes/nope.obj") + "'");
 }
 
+TEST_F(SceneFileFiles, SurfaceFieldsAreReadWithTheirOrigins) {
+  std::ofstream(dir_ / "meshes" / "cells.ply") << "ply\n";
+  const Scene scene = parse_scene(
+      "[[objects]]\nshape = \"sphere\"\ntexture = \"../textures/marble.ptl\"\n[objects.fields]\n"
+      "b = \"../meshes/cells.ply\"\nfur = \"../meshes/cells.ply:a\"\n",
+      scene_path());
+  ASSERT_EQ(scene.objects[0].fields.size(), 2u);
+  const FieldSource& b = scene.objects[0].fields[0];
+  EXPECT_EQ(b.input, "b");
+  EXPECT_EQ(b.property, "b");
+  EXPECT_EQ(b.path, in_dir("meshes/cells.ply"));
+  EXPECT_EQ(b.origin, scene_path().string() + ":5:5: objects[0].fields.b");
+  EXPECT_EQ(scene.objects[0].fields[1].input, "fur");
+  EXPECT_EQ(scene.objects[0].fields[1].property, "a");
+  const std::string path = scene_path().string();
+  EXPECT_EQ(error_of([&] {
+              parse_scene("[[objects]]\nshape = \"sphere\"\n[objects.fields]\nb = \"x.ply\"\n", scene_path());
+            }),
+            path + ":3:10: objects[0].fields: give surface fields to a texture, but the object has no texture");
+  EXPECT_EQ(error_of([&] {
+              parse_scene("[[objects]]\nshape = \"sphere\"\ntexture = \"../textures/marble.ptl\"\n"
+                          "fields = { b = \"gone.ply:b\" }\n", scene_path());
+            }),
+            path + ":4:16: objects[0].fields.b: file not found: '" + in_dir("scenes/gone.ply") + "'");
+}
+
 TEST(SceneFileLoad, UnreadableFileIsAUserError) {
   EXPECT_EQ(error_of([] { load_scene("/nonexistent/scene.toml"); }),
             "/nonexistent/scene.toml: cannot open: No such file or directory");

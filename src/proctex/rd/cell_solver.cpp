@@ -14,6 +14,7 @@
 #include "proctex/base/transform.h"
 #include "proctex/rd/detail/kernels.h"
 #include "proctex/rd/detail/rows.h"
+#include "proctex/rd/detail/stepping.h"
 
 namespace proctex::rd {
 namespace {
@@ -129,15 +130,23 @@ class CellEngine {
 
   void store(Grid& grid) const { grid.planes = current_; }
 
-  void advance(float dt, double time) {
-    const std::size_t chunks = (n_ + kChunk - 1) / kChunk;
-    parallel_for_chunks(chunks, 1, options_.threads, [&](std::size_t begin, std::size_t end) {
-      const FlushDenormals flush;
-      std::unique_ptr<Workspace> ws = acquire();
-      for (std::size_t c = begin; c < end; ++c) step_chunk(*ws, c * kChunk, std::min(n_, (c + 1) * kChunk), dt, time);
-      release(std::move(ws));
-    });
-    std::swap(current_, next_);
+  void set_dt(float dt) { dt_ = dt; }
+  // One sub-step at a time: cells are not fused.
+  int batch_size() const { return 1; }
+
+  // `count` sub-steps of dt, the first at simulated time `time`.
+  void advance(int count, double time) {
+    for (int k = 0; k < count; ++k) {
+      const double at = time + k * static_cast<double>(dt_);
+      const std::size_t chunks = (n_ + kChunk - 1) / kChunk;
+      parallel_for_chunks(chunks, 1, options_.threads, [&](std::size_t begin, std::size_t end) {
+        const FlushDenormals flush;
+        std::unique_ptr<Workspace> ws = acquire();
+        for (std::size_t c = begin; c < end; ++c) step_chunk(*ws, c * kChunk, std::min(n_, (c + 1) * kChunk), dt_, at);
+        release(std::move(ws));
+      });
+      std::swap(current_, next_);
+    }
   }
 
  private:
@@ -249,6 +258,7 @@ class CellEngine {
   std::vector<std::size_t> species_array_;
   std::vector<float> rate_;
   double limit_ = 0.0;
+  float dt_ = 0.0f;
   std::vector<std::vector<float>> current_, next_, cell_;
   std::vector<std::uint8_t> frozen_;
   const RowKernels& kernels_ = row_kernels(active_isa());
@@ -288,43 +298,14 @@ CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& gra
     throw UserError("internal: the direction field needs one direction per cell");
   engine_ = std::make_unique<detail::CellEngine>(model, graph, diffusion, initial, options_);
   plan_ = plan_steps(engine_->limit(), options_);
+  engine_->set_dt(plan_.dt);
 }
 
 CellSimulation::~CellSimulation() = default;
 
 
 RunReport CellSimulation::advance(int steps) {
-  RunReport report;
-  report.plan = plan_;
-  report.steps = steps;
-  const long long substeps = static_cast<long long>(steps) * plan_.substeps;
-  const long long frame = static_cast<long long>(options_.frame_every) * plan_.substeps;
-  const long long check_every = std::clamp<long long>(substeps / 50, 64, 4096);
-  const auto start = std::chrono::steady_clock::now();
-  auto fail = [&](long long done) {
-    throw UserError("the simulation blew up (non-finite values) before step " +
-                    std::to_string(steps_done_ + done / plan_.substeps + 1) +
-                    ": the reaction is too fast for this --dt; give a smaller --dt");
-  };
-  for (long long done = 0; done < substeps;) {
-    const long long absolute = substeps_done_ + done;
-    engine_->advance(plan_.dt, static_cast<double>(absolute) * static_cast<double>(plan_.dt));
-    ++done;
-    if (done % check_every == 0 || done == substeps) {
-      if (!engine_->finite()) fail(done);
-      if (options_.on_progress) options_.on_progress(static_cast<int>(done / plan_.substeps), steps);
-    }
-    if (frame > 0 && (substeps_done_ + done) % frame == 0 && options_.on_frame) {
-      if (!engine_->finite()) fail(done);
-      engine_->store(grid_);
-      options_.on_frame(static_cast<int>((substeps_done_ + done) / plan_.substeps), grid_);
-    }
-  }
-  substeps_done_ += substeps;
-  steps_done_ += steps;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.cell_updates = static_cast<double>(substeps) * static_cast<double>(grid_.cell_count());
-  return report;
+  return detail::run_steps(*engine_, steps, plan_, options_, progress_, grid_);
 }
 
 const Grid& CellSimulation::state() {

@@ -61,8 +61,7 @@ class CellSimulation {
   StepPlan plan_;
   Grid grid_;
   std::unique_ptr<detail::CellEngine> engine_;
-  long long substeps_done_ = 0;
-  int steps_done_ = 0;
+  detail::Progress progress_;
 };
 
 }  // namespace proctex::rd

@@ -131,7 +131,7 @@ TEST(RdSurface, SlowTuringSpotDensityMatchesTheGrid) {
   std::vector<std::uint32_t> offsets{0}, nb;
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
-      for (const auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
         nb.push_back(static_cast<std::uint32_t>(((y + dy + n) % n) * n + (x + dx + n) % n));
       offsets.push_back(static_cast<std::uint32_t>(nb.size()));
     }

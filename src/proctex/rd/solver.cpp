@@ -18,6 +18,7 @@
 #include "proctex/base/parallel.h"
 #include "proctex/rd/detail/kernels.h"
 #include "proctex/rd/detail/rows.h"
+#include "proctex/rd/detail/stepping.h"
 
 namespace proctex::rd {
 namespace {
@@ -237,8 +238,8 @@ class Engine {
     return largest < 0x7f800000u;
   }
 
-  // Steps per pass: the options' (frozen cells take one at a time).
-  int fused_steps() const { return fused_; }
+  // Sub-steps per pass: the options' (frozen cells take one at a time).
+  int batch_size() const { return fused_; }
 
   // Advances `count` (<= fused_steps()) sub-steps, the first at simulated time `time`.
   void advance(int count, double time) {
@@ -439,46 +440,7 @@ Simulation::Simulation(const Model& model, const Grid& initial, SolverOptions op
 Simulation::~Simulation() = default;
 
 RunReport Simulation::advance(int steps) {
-  RunReport report;
-  report.plan = plan_;
-  report.steps = steps;
-  const long long substeps = static_cast<long long>(steps) * plan_.substeps;
-  const long long frame = static_cast<long long>(options_.frame_every) * plan_.substeps;
-  const long long fused = engine_->fused_steps();
-  // Check for blow-up (and report progress) about every 2% of the run, but not so often that
-  // the scan over the grid costs much (every 64 sub-steps at most, every 4096 at least).
-  const long long check_every = std::clamp<long long>(substeps / 50, 64, 4096);
-  const auto start = std::chrono::steady_clock::now();
-  long long done = 0, last_check = 0;
-  auto fail = [&] {
-    throw UserError("the simulation blew up (non-finite values) before step " +
-                    std::to_string(steps_done_ + done / plan_.substeps + 1) +
-                    ": the reaction is too fast for this --dt; give a smaller --dt");
-  };
-  while (done < substeps) {
-    long long count = std::min(fused, substeps - done);
-    const long long absolute = substeps_done_ + done;
-    if (frame > 0) count = std::min(count, frame - absolute % frame);
-    engine_->advance(static_cast<int>(count),
-                     static_cast<double>(absolute) * static_cast<double>(plan_.dt));
-    done += count;
-    if (done - last_check >= check_every || done == substeps) {
-      last_check = done;
-      if (!engine_->finite()) fail();
-      if (options_.on_progress)
-        options_.on_progress(static_cast<int>(done / plan_.substeps), steps);
-    }
-    if (frame > 0 && (substeps_done_ + done) % frame == 0 && options_.on_frame) {
-      if (!engine_->finite()) fail();
-      engine_->store(grid_);
-      options_.on_frame(static_cast<int>((substeps_done_ + done) / plan_.substeps), grid_);
-    }
-  }
-  substeps_done_ += substeps;
-  steps_done_ += steps;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.cell_updates = static_cast<double>(substeps) * static_cast<double>(grid_.cell_count());
-  return report;
+  return detail::run_steps(*engine_, steps, plan_, options_, progress_, grid_);
 }
 
 const Grid& Simulation::state() {

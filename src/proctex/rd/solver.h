@@ -74,6 +74,10 @@ struct RunReport {
 
 namespace detail {
 class Engine;
+struct Progress {
+  long long substeps = 0;
+  int steps = 0;
+};
 }
 
 // A running simulation: the grid in the solver's own layout, advanced step by step. Building
@@ -99,8 +103,7 @@ class Simulation {
   StepPlan plan_;
   Grid grid_;
   std::unique_ptr<detail::Engine> engine_;
-  long long substeps_done_ = 0;
-  int steps_done_ = 0;
+  detail::Progress progress_;
 };
 
 // Advances `grid` (made by model.initial_state) by options.steps steps.

@@ -297,7 +297,7 @@ CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& gra
   if (!diffusion.direction.empty() && diffusion.direction.size() != graph.size())
     throw UserError("internal: the direction field needs one direction per cell");
   engine_ = std::make_unique<detail::CellEngine>(model, graph, diffusion, initial, options_);
-  plan_ = plan_steps(engine_->limit(), options_);
+  plan_ = plan_steps(engine_->limit(), options_, "on cells, dt <= 1 / max_i sum_j D w_ij");
   engine_->set_dt(plan_.dt);
 }
 

@@ -394,7 +394,7 @@ class Engine {
 
 }  // namespace detail
 
-StepPlan plan_steps(double limit, const SolverOptions& options) {
+StepPlan plan_steps(double limit, const SolverOptions& options, const char* rule) {
   StepPlan plan;
   plan.limit = static_cast<float>(limit);
   plan.dt = options.dt;
@@ -402,7 +402,7 @@ StepPlan plan_steps(double limit, const SolverOptions& options) {
     if (options.strict)
       throw UserError("--dt " + number(options.dt) + " exceeds the explicit stability limit " +
                       number(limit) +
-                      " for these diffusion rates (dt <= 2 h^2 / (4 (Dxx + Dyy) + 2 |Dxy|)); "
+                      " for these diffusion rates (" + rule + "); "
                       "give a smaller --dt, or leave out --strict to sub-step");
     // Sub-steps stay 10% under the limit: at the limit itself the grid's checkerboard mode
     // is only neutral for diffusion, and a reaction's own dynamics can make it grow.

@@ -62,8 +62,9 @@ struct StepPlan {
 // anisotropy or the diffusion scale is not a positive finite number.
 StepPlan plan_steps(const Model& model, const SolverOptions& options);
 // The plan for a domain whose largest stable dt is `limit`; UserError when strict and dt
-// exceeds it.
-StepPlan plan_steps(double limit, const SolverOptions& options);
+// exceeds it, quoting `rule` (how the limit follows from the rates).
+StepPlan plan_steps(double limit, const SolverOptions& options,
+                    const char* rule = "dt <= 2 h^2 / (4 (Dxx + Dyy) + 2 |Dxy|)");
 
 struct RunReport {
   StepPlan plan;

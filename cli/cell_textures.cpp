@@ -54,12 +54,16 @@ std::vector<float> luminance_at_cells(const texture::Texture& texture, const sur
   return out;
 }
 
-std::vector<Vec3f> direction_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
-                                      int threads) {
+void check_direction_output(const texture::Texture& texture) {
   bool found = false;
-  for (const auto& output : texture.program().outputs) found = found || output.name == "direction";
+  for (const auto& output : texture.program().outputs) found = found || (output.name == "direction" && output.regs.size() == 3);
   if (!found)
     throw UserError(texture.file_name() + ": a direction field needs the texture to write `out vec3 direction;`");
+}
+
+std::vector<Vec3f> direction_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
+                                      int threads) {
+  check_direction_output(texture);
   std::vector<Vec3f> out(cells.size());
   shade_cells(texture, cells, threads, true, [&](std::size_t begin, std::size_t n, float* const*, float* const* dir) {
     for (std::size_t i = 0; i < n; ++i) {

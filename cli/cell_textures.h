@@ -14,6 +14,9 @@ namespace proctex::cli {
 std::vector<float> luminance_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
                                       int threads);
 
+// UserError naming the texture when it has no `out vec3 direction`.
+void check_direction_output(const texture::Texture& texture);
+
 // The texture's `out vec3 direction` at each cell, projected onto the tangent plane and
 // normalised (zero where it is normal to the surface). UserError when the texture has no such
 // output.

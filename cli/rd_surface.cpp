@@ -102,11 +102,21 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
     throw UserError("--init " + a.init + ": a start from an image needs a grid; on a mesh use random or spot");
   if (a.cells < 4 || a.cells > (std::size_t{1} << 27))
     throw UserError("--cells " + std::to_string(a.cells) + ": give 4 to 134217728 cells");
+  // Textures are compiled and checked before the (slower) cells are made.
+  std::shared_ptr<const texture::Texture> direction_texture, map_texture;
   if (!a.direction.empty() && !is_texture(a.direction)) check_direction_preset(a.direction);
+  if (is_texture(a.direction)) {
+    direction_texture = load_texture(a.direction);
+    check_direction_output(*direction_texture);
+  }
+  if (!a.diffusion_map.empty()) {
+    const std::string path = parse_diffusion_map(a.diffusion_map).path;
+    if (!is_texture(path))
+      throw UserError("--diffusion-map " + a.diffusion_map +
+                      ": on a mesh the map is a PTL texture, evaluated at each cell (an image would need a UV atlas)");
+    map_texture = load_texture(path);
+  }
   const surface::LaplacianKind laplacian = surface::parse_laplacian(a.laplacian);
-  if (a.diffusion_map.size() && !is_texture(parse_diffusion_map(a.diffusion_map).path))
-    throw UserError("--diffusion-map " + a.diffusion_map +
-                    ": on a mesh the map is a PTL texture, evaluated at each cell (an image would need a UV atlas)");
 
   const surface::SurfaceMesh mesh = surface::prepare_surface(mesh::load_mesh(a.mesh), a.mesh);
   if (mesh.nonmanifold_edges > 0)
@@ -127,7 +137,8 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
   const rd::Domain domain = rd::Domain::cells(cells);
   rd::SurfaceDiffusion diffusion;
   diffusion.weights = surface::laplacian_weights(cells, laplacian, model.spacing());
-  if (!a.direction.empty()) diffusion.direction = direction_field(a.direction, cells, a.threads);
+  if (direction_texture) diffusion.direction = direction_at_cells(*direction_texture, cells, a.threads);
+  else if (!a.direction.empty()) diffusion.direction = direction_field(a.direction, cells, a.threads);
 
   rd::SolverOptions options;
   options.dt = a.dt.value_or(model.default_dt());
@@ -136,7 +147,7 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
   options.anisotropy = resolve_anisotropy(settings, model.species());
   if (!a.diffusion_map.empty()) {
     const DiffusionMapSpec spec = parse_diffusion_map(a.diffusion_map);
-    std::vector<float> scale = luminance_at_cells(*load_texture(spec.path), cells, a.threads);
+    std::vector<float> scale = luminance_at_cells(*map_texture, cells, a.threads);
     for (float& v : scale) {
       if (!std::isfinite(v)) throw UserError("--diffusion-map " + spec.path + ": the map has non-finite values");
       v = spec.min + std::clamp(v, 0.0f, 1.0f) * (spec.max - spec.min);

@@ -45,6 +45,16 @@ cmp -s "$dir/t1.ply" "$dir/t2.ply" || fail "threads change the cells"
 "$proctex" rd --mesh "$bunny" --cells 600 --steps 200 --model gray-scott --preset spots --direction around-y \
   --anisotropy 1.5,0.75 --laplacian fv -o "$dir/gs.ply" 2>/dev/null || fail "gray-scott, directed, fv"
 
+# A direction field and a diffusion map from PTL textures, evaluated at the cells.
+printf 'in vec3 P;\nout vec3 direction;\nvoid main() { direction = vec3(0.0, 1.0, 0.0); gl_FragColor = vec4(1.0); }\n' >"$dir/up.ptl"
+"$proctex" rd --mesh "$bunny" --cells 500 --steps 100 --direction "$dir/up.ptl" --anisotropy 2,1 -o "$dir/up.ply" 2>/dev/null ||
+  fail "--direction TEX.ptl"
+"$proctex" rd --mesh "$bunny" --cells 500 --steps 100 --diffusion-map "$examples/rd/belly.ptl:0.5,2" -o "$dir/belly.ply" \
+  2>/dev/null || fail "--diffusion-map TEX.ptl on a mesh"
+printf 'void main() { gl_FragColor = vec4(1.0); }\n' >"$dir/plain.ptl"
+expect_error 2 "plain.ptl: a direction field needs the texture to write \`out vec3 direction;\`" \
+  rd --mesh "$bunny" --cells 100 --steps 1 --direction "$dir/plain.ptl" --anisotropy 2,1 -o "$dir/out/x.ply"
+
 # The renderer reads the cells as a surface field.
 "$proctex" render "$examples/textures/rd_spots.ptl" --object "$bunny" --field "$dir/cells.ply:b" --size 64x64 \
   -o "$dir/spots.png" 2>/dev/null || fail "render --field"

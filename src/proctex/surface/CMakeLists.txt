@@ -23,6 +23,7 @@ if(PROCTEX_BUILD_TESTS)
       cells_test.cpp
       laplacian_test.cpp
       scan_test.cpp
+      field_test.cpp
     LIBS proctex::surface Eigen3::Eigen)
   target_compile_definitions(surface_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -19,7 +19,7 @@
 #include "proctex/base/error.h"
 #include "proctex/mesh/mesh_io.h"
 #include "proctex/surface/pipeline.h"
-#include "proctex/surface/spatial_grid.h"
+#include "proctex/surface/statistics.h"
 
 namespace proctex::cli {
 namespace {
@@ -31,47 +31,6 @@ struct SurfaceArgs {
   std::uint64_t seed = 1;
   int threads = 0;
 };
-
-// Standard deviation over mean.
-double coefficient_of_variation(const std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  double sum = 0.0, squares = 0.0;
-  for (double v : values) sum += v, squares += v * v;
-  const double n = static_cast<double>(values.size()), mean = sum / n;
-  return mean > 0.0 ? std::sqrt(std::max(0.0, squares / n - mean * mean)) / mean : 0.0;
-}
-
-// How evenly points are spread: the coefficient of variation of each point's distance (in space)
-// to its nearest neighbour; 0 for a perfect lattice, about 0.52 for points thrown at random (a
-// Poisson process in the plane). Points with no neighbour within 8 cell spacings are left out.
-double nearest_neighbour_cv(const std::vector<Vec3f>& points, float spacing) {
-  std::vector<double> nearest(points.size(), -1.0);
-  std::vector<std::size_t> pending(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) pending[i] = i;
-  // Nearly every point has a neighbour within 2 spacings (a random point misses with
-  // probability e^(-4 pi)); the few that do not are looked for again, further out.
-  for (const float reach : {2.0f * spacing, 8.0f * spacing}) {
-    const surface::SpatialGrid grid(points, reach);
-    std::vector<std::size_t> missed;
-    for (const std::size_t i : pending) {
-      float best = reach * reach;
-      bool found = false;
-      grid.for_each_near(points[i], reach, [&](std::uint32_t j, float d2) {
-        if (j == i || d2 > best) return;
-        best = d2;
-        found = true;
-      });
-      if (found) nearest[i] = std::sqrt(static_cast<double>(best));
-      else missed.push_back(i);
-    }
-    pending = std::move(missed);
-  }
-  std::vector<double> distances;
-  distances.reserve(points.size());
-  for (const double d : nearest)
-    if (d >= 0.0) distances.push_back(d);
-  return coefficient_of_variation(distances);
-}
 
 // Cells whose polygon reaches past 2 spacings from the site (a closed cell's corners lie about
 // 0.7 spacings out): no neighbour or rim closed them off before the search's bound.
@@ -181,9 +140,9 @@ void run_surface(const SurfaceArgs& a) {
                  "proctex: note: %zu of the cells are not closed by neighbours or a rim (their polygons reach "
                  "past 2 cell spacings; they show as flaps), where the surface is cut or thin\n",
                  open);
-  const double random_cv = nearest_neighbour_cv(stages.random_positions, cells.spacing);
-  const double relaxed_cv = nearest_neighbour_cv(stages.relaxed_positions, cells.spacing);
-  const double area_cv = coefficient_of_variation(std::vector<double>(cells.areas.begin(), cells.areas.end()));
+  const double random_cv = surface::nearest_neighbour_cv(stages.random_positions, cells.spacing);
+  const double relaxed_cv = surface::nearest_neighbour_cv(stages.relaxed_positions, cells.spacing);
+  const double area_cv = surface::coefficient_of_variation(std::vector<double>(cells.areas.begin(), cells.areas.end()));
 
   const std::filesystem::path folder(a.output);
   make_output_folder(folder);

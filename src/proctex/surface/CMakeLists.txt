@@ -11,7 +11,8 @@ add_library(proctex_surface
   field_files.cpp
   cell_ply.cpp
   pipeline.cpp
-  retile.cpp)
+  retile.cpp
+  statistics.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
 

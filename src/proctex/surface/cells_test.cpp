@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <numbers>
 
+#include "proctex/base/transform.h"
+#include "proctex/surface/retile.h"
 #include "proctex/surface/surface_test_util.h"
 
 namespace proctex::surface {
@@ -81,6 +84,30 @@ TEST(Cells, ThinPartsAreNotBridged) {
     }
   EXPECT_GT(pairs, 1600 * 5);
   EXPECT_NEAR(total_area(g) / s.area, 1.0, 0.01);
+}
+
+// Turk's re-tiling of a sphere's cells is a closed triangulation: F = 2V - 4 (Euler), every
+// edge in two triangles, wound outwards.
+TEST(Cells, RetiledSphereIsAClosedTriangulation) {
+  const SurfaceMesh s = prepare_surface(testing::uv_sphere(24, 48), "sphere");
+  const CellGraph g = relaxed_cells(s, 1500);
+  const auto triangles = retile_triangles(g);
+  const double v = static_cast<double>(g.size());
+  EXPECT_NEAR(static_cast<double>(triangles.size()), 2.0 * v - 4.0, 0.01 * v);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  int outward = 0;
+  for (const auto& t : triangles) {
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+    const Vec3f p0 = g.sites[t[0]].position, p1 = g.sites[t[1]].position, p2 = g.sites[t[2]].position;
+    outward += dot(cross(p1 - p0, p2 - p0), p0) > 0.0f;
+  }
+  int shared_by_two = 0;
+  for (const auto& [edge, count] : edges) shared_by_two += count == 2;
+  EXPECT_GT(shared_by_two, 0.99 * static_cast<double>(edges.size()));
+  EXPECT_EQ(outward, static_cast<int>(triangles.size()));
 }
 
 TEST(Cells, TorusCellsAndPolygons) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -24,6 +23,13 @@ constexpr std::size_t kChunk = 1024;
 // Planes of the padded neighbour table: relaxed cells have 4 to 9 neighbours (6 on average).
 constexpr std::uint32_t kMaxDegree = 7;
 
+// cos^2 of the angle between a pair's direction e, laid into the tangent plane of normal n, and
+// the field's direction d there.
+float alignment(const Vec3f& e, const Vec3f& n, const Vec3f& d) {
+  const float c = dot(normalize(e - n * dot(e, n)), d);
+  return c * c;
+}
+
 // The anisotropy scale of each pair for (ax, ay) along and across the direction field.
 std::vector<float> anisotropy_scale(const surface::CellGraph& g, const std::vector<Vec3f>& dir,
                                     const Anisotropy& a) {
@@ -34,20 +40,9 @@ std::vector<float> anisotropy_scale(const surface::CellGraph& g, const std::vect
   for (std::size_t i = 0; i < g.size(); ++i)
     for (std::uint32_t k = g.offsets[i]; k < g.offsets[i + 1]; ++k) {
       const std::uint32_t j = g.neighbours[k];
-      Vec3f e = g.sites[j].position - g.sites[i].position;
-      const float ci = [&] {
-        const Vec3f n = g.normals[i];
-        const Vec3f t = normalize(e - n * dot(e, n));
-        const float c = dot(t, dir[i]);
-        return c * c;
-      }();
-      const float cj = [&] {
-        const Vec3f n = g.normals[j];
-        const Vec3f t = normalize(e - n * dot(e, n));
-        const float c = dot(t, dir[j]);
-        return c * c;
-      }();
-      const float c2 = std::clamp(0.5f * (ci + cj), 0.0f, 1.0f);
+      const Vec3f e = g.sites[j].position - g.sites[i].position;
+      const float c2 = std::clamp(0.5f * (alignment(e, g.normals[i], dir[i]) + alignment(e, g.normals[j], dir[j])),
+                                  0.0f, 1.0f);
       scale[k] = pp * c2 + q * (1.0f - c2);
     }
   return scale;

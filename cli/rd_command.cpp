@@ -162,12 +162,7 @@ void run_rd(const RdArgs& a) {
       options.frozen = frozen_cells(*stage.freeze, *model, grid.planes, std::move(options.frozen), static_cast<int>(k + 1));
     options.steps = stage.steps.value_or(model->default_steps(domain));
     plan = rd::plan_steps(*model, options);
-    if (plan.substeps > 1)
-      std::fprintf(stderr,
-                   "proctex: note: --dt %g exceeds the explicit stability limit %g for these "
-                   "diffusion rates; taking %d sub-steps of %g per step (--strict refuses instead)\n",
-                   static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
-                   static_cast<double>(plan.dt));
+    note_substeps(plan, options.dt, "these diffusion rates");
     ProgressBar progress(stages.size() > 1 ? a.output + " stage " + std::to_string(k + 1) : a.output);
     options.on_progress = [&](int done, int total) { progress.update(done, total); };
     const rd::RunReport part = rd::simulate(*model, grid, options);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "cli/noise_options.h"
 #include "cli/texture_loading.h"
@@ -126,6 +127,15 @@ std::vector<std::uint8_t> frozen_cells(const Freeze& freeze, const rd::Model& mo
   for (std::size_t i = 0; i < v.size(); ++i)
     if (freeze.above ? v[i] > freeze.threshold : v[i] < freeze.threshold) frozen[i] = 1;
   return frozen;
+}
+
+void note_substeps(const rd::StepPlan& plan, float dt, const char* what) {
+  if (plan.substeps <= 1) return;
+  std::fprintf(stderr,
+               "proctex: note: --dt %g exceeds the explicit stability limit %g for %s; taking %d sub-steps "
+               "of %g per step (--strict refuses instead)\n",
+               static_cast<double>(dt), static_cast<double>(plan.limit), what, plan.substeps,
+               static_cast<double>(plan.dt));
 }
 
 rd::Boundary parse_boundary(const std::string& text) {

@@ -85,4 +85,8 @@ std::vector<float> load_diffusion_scale(const DiffusionMapSpec& spec, int width,
 
 rd::Boundary parse_boundary(const std::string& text);
 
+// On stderr, when `plan` sub-steps the requested dt: the note that says so (`what`: "these
+// diffusion rates" on a grid, "these cells" on a mesh).
+void note_substeps(const rd::StepPlan& plan, float dt, const char* what);
+
 }  // namespace proctex::cli

@@ -188,13 +188,7 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
     ProgressBar progress(stages.size() > 1 ? a.output + " stage " + std::to_string(k + 1) : a.output);
     options.on_progress = [&](int done, int total) { progress.update(done, total); };
     rd::CellSimulation simulation(model, cells, diffusion, state, options);
-    const rd::StepPlan& plan = simulation.plan();
-    if (plan.substeps > 1)
-      std::fprintf(stderr,
-                   "proctex: note: --dt %g exceeds the explicit stability limit %g for these cells; taking "
-                   "%d sub-steps of %g per step (--strict refuses instead)\n",
-                   static_cast<double>(options.dt), static_cast<double>(plan.limit), plan.substeps,
-                   static_cast<double>(plan.dt));
+    note_substeps(simulation.plan(), options.dt, "these cells");
     const rd::RunReport part = simulation.advance(options.steps);
     progress.finish();
     state = simulation.state();

@@ -4,7 +4,6 @@
 #include <bit>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <string>
 
 #include "proctex/base/error.h"
@@ -14,6 +13,7 @@
 #include "proctex/rd/detail/kernels.h"
 #include "proctex/rd/detail/rows.h"
 #include "proctex/rd/detail/stepping.h"
+#include "proctex/rd/detail/workspace_pool.h"
 
 namespace proctex::rd {
 namespace {
@@ -225,23 +225,14 @@ class CellEngine {
   }
 
   std::unique_ptr<Workspace> acquire() {
-    {
-      std::lock_guard lock(pool_mutex_);
-      if (!pool_.empty()) {
-        auto ws = std::move(pool_.back());
-        pool_.pop_back();
-        return ws;
-      }
-    }
-    auto ws = std::make_unique<Workspace>();
-    ws->lap.assign(species_ * kChunk, 0.0f);
-    ws->reaction = model_.reaction(domain_);
-    return ws;
+    return pool_.acquire([&] {
+      auto ws = std::make_unique<Workspace>();
+      ws->lap.assign(species_ * kChunk, 0.0f);
+      ws->reaction = model_.reaction(domain_);
+      return ws;
+    });
   }
-  void release(std::unique_ptr<Workspace> ws) {
-    std::lock_guard lock(pool_mutex_);
-    pool_.push_back(std::move(ws));
-  }
+  void release(std::unique_ptr<Workspace> ws) { pool_.release(std::move(ws)); }
 
   const Model& model_;
   const surface::CellGraph& graph_;
@@ -262,8 +253,7 @@ class CellEngine {
   std::vector<std::vector<float>> table_w_;        // per weight array, likewise
   std::vector<std::uint32_t> overflow_offsets_, overflow_;  // CSR positions past degree_
   std::vector<std::uint32_t> overflow_cell_;               // the cell of each overflow_ entry
-  std::mutex pool_mutex_;
-  std::vector<std::unique_ptr<Workspace>> pool_;
+  WorkspacePool<Workspace> pool_;
 };
 
 }  // namespace detail

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <new>
 #include <numbers>
 #include <optional>
@@ -19,6 +18,7 @@
 #include "proctex/rd/detail/kernels.h"
 #include "proctex/rd/detail/rows.h"
 #include "proctex/rd/detail/stepping.h"
+#include "proctex/rd/detail/workspace_pool.h"
 
 namespace proctex::rd {
 namespace {
@@ -285,27 +285,17 @@ class Engine {
   }
 
   std::unique_ptr<Workspace> acquire() {
-    {
-      std::lock_guard lock(pool_mutex_);
-      if (!pool_.empty()) {
-        auto ws = std::move(pool_.back());
-        pool_.pop_back();
-        return ws;
-      }
-    }
-    auto ws = std::make_unique<Workspace>();
-    ws->ring = AlignedFloats(static_cast<std::size_t>(std::max(0, fused_ - 1)) * 3 * species_ *
-                             current_.stride);
-    ws->lap = AlignedFloats(species_ * current_.stride);
-    ws->zeros = AlignedFloats(current_.stride);
-    ws->reaction = model_.reaction(Domain::grid(width_, height_));
-    return ws;
+    return pool_.acquire([&] {
+      auto ws = std::make_unique<Workspace>();
+      ws->ring = AlignedFloats(static_cast<std::size_t>(std::max(0, fused_ - 1)) * 3 * species_ *
+                               current_.stride);
+      ws->lap = AlignedFloats(species_ * current_.stride);
+      ws->zeros = AlignedFloats(current_.stride);
+      ws->reaction = model_.reaction(Domain::grid(width_, height_));
+      return ws;
+    });
   }
-
-  void release(std::unique_ptr<Workspace> ws) {
-    std::lock_guard lock(pool_mutex_);
-    pool_.push_back(std::move(ws));
-  }
+  void release(std::unique_ptr<Workspace> ws) { pool_.release(std::move(ws)); }
 
   // Row r of intermediate level j (1 .. count - 1) in the ring, species s.
   static float* ring_row(Workspace& ws, std::size_t species, std::size_t stride, int level,
@@ -388,8 +378,7 @@ class Engine {
   std::vector<float> frozen_values_;  // species_ per frozen cell
   bool fused_diffusion_ = false;
   int band_ = 64;
-  std::mutex pool_mutex_;
-  std::vector<std::unique_ptr<Workspace>> pool_;
+  WorkspacePool<Workspace> pool_;
 };
 
 }  // namespace detail

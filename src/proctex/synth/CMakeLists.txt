@@ -1,0 +1,17 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(proctex_synth
+  pyramid.cpp
+  coord_map.cpp
+  vector_set.cpp
+  search.cpp
+  neighbourhood.cpp)
+add_library(proctex::synth ALIAS proctex_synth)
+target_link_libraries(proctex_synth PUBLIC proctex::image proctex::base proctex_options PRIVATE Eigen3::Eigen)
+
+if(PROCTEX_BUILD_TESTS)
+  proctex_add_test(NAME synth_test HAS_SLOW
+    SOURCES search_test.cpp
+    LIBS proctex::synth)
+  target_compile_definitions(synth_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,120 @@
+#include "proctex/synth/search.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace proctex::synth {
+
+// nanoflann's dataset interface over the rows of a VectorSet.
+struct VectorSetAdaptor {
+  const VectorSet* set;
+  std::size_t kdtree_get_point_count() const { return set->size(); }
+  float kdtree_get_pt(std::size_t index, std::size_t dim) const { return set->row(index)[dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+class KdTree {
+ public:
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, VectorSetAdaptor>,
+                                                     VectorSetAdaptor, -1, std::uint32_t>;
+  explicit KdTree(const VectorSet& set)
+      : adaptor_{&set}, index_(set.dims, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+  std::size_t knn(const float* query, std::size_t k, std::uint32_t* indices, float* distances) const {
+    return index_.knnSearch(query, k, indices, distances);
+  }
+
+ private:
+  VectorSetAdaptor adaptor_;
+  Index index_;
+};
+
+Match nearest_brute_force(const VectorSet& set, const float* query) {
+  Match best;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const float d = distance2(set.row(i), query, set.dims);
+    if (d < best.distance2) best = Match{static_cast<std::uint32_t>(i), d};
+  }
+  return best;
+}
+
+TreeSearch::TreeSearch(const VectorSet& set, double variance_share, int max_dims, int rerank)
+    : set_(&set), pca_(principal_axes(set)), rerank_(std::max(1, rerank)) {
+  const int keep = std::clamp(pca_.axes_for(variance_share), 1, std::min(max_dims, set.dims));
+  reduced_ = project_all(set, pca_, keep);
+  tree_ = std::make_unique<KdTree>(reduced_);
+}
+
+TreeSearch::~TreeSearch() = default;
+TreeSearch::TreeSearch(TreeSearch&&) noexcept = default;
+
+Match TreeSearch::nearest(const float* query) const {
+  float reduced_query[64];
+  std::vector<float> big;
+  float* q = reduced_query;
+  if (reduced_.dims > 64) {
+    big.resize(static_cast<std::size_t>(reduced_.dims));
+    q = big.data();
+  }
+  pca_.project(query, q, reduced_.dims);
+  std::uint32_t indices[32];
+  float distances[32];
+  const std::size_t found = tree_->knn(q, static_cast<std::size_t>(std::min(rerank_, 32)), indices, distances);
+  Match best;
+  for (std::size_t k = 0; k < found; ++k) {
+    const float d = distance2(set_->row(indices[k]), query, set_->dims);
+    if (d < best.distance2 || (d == best.distance2 && indices[k] < best.index)) best = Match{indices[k], d};
+  }
+  return best;
+}
+
+ExactSearch::ExactSearch(const VectorSet& set) : pca_(principal_axes(set)) {
+  rotated_ = project_all(set, pca_, set.dims);
+  leading_ = project_all(set, pca_, std::min(set.dims, 8));
+  tree_ = std::make_unique<KdTree>(leading_);
+}
+
+ExactSearch::~ExactSearch() = default;
+ExactSearch::ExactSearch(ExactSearch&&) noexcept = default;
+
+Match ExactSearch::nearest(const float* query, const std::function<bool(std::uint32_t)>& excluded) const {
+  const int dims = rotated_.dims;
+  std::vector<float> q(static_cast<std::size_t>(dims));
+  pca_.project(query, q.data(), dims);
+  Match best;
+  // First guess: the tree's nearest on the leading axes that is not excluded.
+  constexpr std::size_t kGuesses = 8;
+  std::uint32_t indices[kGuesses];
+  float distances[kGuesses];
+  const std::size_t found = tree_->knn(q.data(), kGuesses, indices, distances);
+  for (std::size_t k = 0; k < found; ++k) {
+    if (excluded && excluded(indices[k])) continue;
+    const float d = distance2(rotated_.row(indices[k]), q.data(), dims);
+    if (d < best.distance2) best = Match{indices[k], d};
+  }
+  // Then every vector, abandoning each once its partial sum passes the best.
+  constexpr int kChunk = 8;
+  for (std::size_t i = 0; i < rotated_.size(); ++i) {
+    const float* row = rotated_.row(i);
+    float sum = 0.0f;
+    int k = 0;
+    while (k < dims && sum <= best.distance2) {
+      const int end = std::min(dims, k + kChunk);
+      for (; k < end; ++k) {
+        const float d = row[k] - q[static_cast<std::size_t>(k)];
+        sum += d * d;
+      }
+    }
+    if (k < dims || sum > best.distance2) continue;
+    if (sum == best.distance2 && i >= best.index) continue;
+    if (excluded && excluded(static_cast<std::uint32_t>(i))) continue;
+    best = Match{static_cast<std::uint32_t>(i), sum};
+  }
+  return best;
+}
+
+}  // namespace proctex::synth

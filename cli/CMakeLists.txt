@@ -18,7 +18,8 @@ add_executable(proctex
   spectrum_command.cpp
   surface_command.cpp
   surface_figures.cpp
+  synth_score_command.cpp
   texture_loading.cpp)
-target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
+target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::synth proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
   CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus proctex_options)
 target_include_directories(proctex PRIVATE ${PROJECT_SOURCE_DIR})

@@ -41,7 +41,10 @@
 //                            scanline order with the least k giving at most max_samples; their
 //                            mean distance to the nearest exemplar neighbourhood over the output
 //                            samples' mean distance (both unnormalised; each floored at 1/255).
-//                            About 1: the wrap is as invisible as the interior.
+//                            About 1: the wrap is as invisible as the interior. (A verbatim
+//                            tiling of a tileable exemplar scores well above 1: its interior is
+//                            copied, at distance 0, but the neighbourhoods across the exemplar's
+//                            own wrap are not among the exemplar's.)
 //   islands                  options.coords only (the exemplar pixel each output pixel shows):
 //                            4-neighbouring output pixels p, q are joined when coord(q) -
 //                            coord(p) == q - p modulo the exemplar's width and height (verbatim

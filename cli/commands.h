@@ -16,6 +16,7 @@ void add_ir_command(CLI::App& app);
 void add_rd_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_surface_command(CLI::App& app);
+void add_synth_command(CLI::App& app);
 void add_synth_score_command(CLI::App& app);
 
 }  // namespace proctex::cli

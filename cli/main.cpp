@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   proctex::cli::add_rd_command(app);
   proctex::cli::add_render_command(app);
   proctex::cli::add_surface_command(app);
+  proctex::cli::add_synth_command(app);
   proctex::cli::add_synth_score_command(app);
   try {
     app.parse(argc, argv);

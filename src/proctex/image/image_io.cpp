@@ -61,8 +61,7 @@ std::vector<std::uint8_t> quantize_to_8bit(const std::vector<float>& pixels) {
 
 }  // namespace
 
-void write_image(const Image& image, const fs::path& path) {
-  check_consistent(image);
+void check_writable_format(const fs::path& path) {
   const Format format = format_of(path);
   if (format == Format::kJpeg || format == Format::kTiff) {
     throw UserError(path.string() + ": cannot write: only .png, .exr and .npy can be written");
@@ -71,6 +70,12 @@ void write_image(const Image& image, const fs::path& path) {
     throw UserError(path.string() + ": cannot write: " + describe_extension(path) +
                     " (expected .png, .exr or .npy)");
   }
+}
+
+void write_image(const Image& image, const fs::path& path) {
+  check_consistent(image);
+  check_writable_format(path);
+  const Format format = format_of(path);
   if (image.pixels.empty()) throw UserError(path.string() + ": cannot write: image is empty");
   if (format == Format::kPng && (image.channels < 1 || image.channels > 4)) {
     throw UserError(path.string() + ": cannot write PNG: it holds 1 to 4 channels, image has " +

@@ -19,6 +19,9 @@ namespace proctex::image {
 
 void write_image(const Image& image, const std::filesystem::path& path);
 
+// The UserError write_image would throw for the path's extension, before any work is done.
+void check_writable_format(const std::filesystem::path& path);
+
 // Reads PNG (libpng), EXR (OpenEXR) and .npy (float32 or float64, 2-D or 3-D, C order, either
 // byte order; format versions 1-3) directly, and JPEG and TIFF through OpenImageIO, loaded on
 // first use (detail/oiio_reader.h). Alpha is returned as stored (never premultiplied).

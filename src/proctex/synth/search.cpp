@@ -53,23 +53,29 @@ TreeSearch::~TreeSearch() = default;
 TreeSearch::TreeSearch(TreeSearch&&) noexcept = default;
 
 Match TreeSearch::nearest(const float* query) const {
-  float reduced_query[64];
-  std::vector<float> big;
-  float* q = reduced_query;
-  if (reduced_.dims > 64) {
-    big.resize(static_cast<std::size_t>(reduced_.dims));
-    q = big.data();
+  std::uint32_t index = 0;
+  nearest_k(query, 1, {}, &index, 0);
+  return Match{index, distance2(set_->row(index), query, set_->dims)};
+}
+
+void TreeSearch::nearest_k(const float* query, int k, const std::function<bool(std::uint32_t)>& excluded,
+                           std::uint32_t* out, std::uint32_t pad) const {
+  std::vector<float> q(static_cast<std::size_t>(reduced_.dims));
+  pca_.project(query, q.data(), reduced_.dims);
+  const std::size_t wanted = k == 1 && !excluded ? static_cast<std::size_t>(rerank_)
+                                                 : 4 * static_cast<std::size_t>(k) + 16;
+  std::vector<std::uint32_t> indices(wanted);
+  std::vector<float> distances(wanted);
+  const std::size_t found = tree_->knn(q.data(), wanted, indices.data(), distances.data());
+  std::vector<Match> ranked;
+  for (std::size_t i = 0; i < found; ++i) {
+    if (excluded && excluded(indices[i])) continue;
+    ranked.push_back(Match{indices[i], distance2(set_->row(indices[i]), query, set_->dims)});
   }
-  pca_.project(query, q, reduced_.dims);
-  std::uint32_t indices[32];
-  float distances[32];
-  const std::size_t found = tree_->knn(q, static_cast<std::size_t>(std::min(rerank_, 32)), indices, distances);
-  Match best;
-  for (std::size_t k = 0; k < found; ++k) {
-    const float d = distance2(set_->row(indices[k]), query, set_->dims);
-    if (d < best.distance2 || (d == best.distance2 && indices[k] < best.index)) best = Match{indices[k], d};
-  }
-  return best;
+  std::sort(ranked.begin(), ranked.end(), [](const Match& a, const Match& b) {
+    return a.distance2 < b.distance2 || (a.distance2 == b.distance2 && a.index < b.index);
+  });
+  for (int i = 0; i < k; ++i) out[i] = static_cast<std::size_t>(i) < ranked.size() ? ranked[static_cast<std::size_t>(i)].index : pad;
 }
 
 ExactSearch::ExactSearch(const VectorSet& set) : pca_(principal_axes(set)) {

@@ -37,6 +37,10 @@ class TreeSearch {
   ~TreeSearch();
   TreeSearch(TreeSearch&&) noexcept;
   Match nearest(const float* query) const;
+  // The k nearest that `excluded` does not reject, nearest first (ties: lowest index), from the
+  // 4k + 16 nearest in the reduced space; rows with fewer found are padded with `pad`.
+  void nearest_k(const float* query, int k, const std::function<bool(std::uint32_t)>& excluded,
+                 std::uint32_t* out, std::uint32_t pad) const;
   int reduced_dims() const { return reduced_.dims; }
 
  private:

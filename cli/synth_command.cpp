@@ -1,0 +1,133 @@
+// proctex synth EXEMPLAR --size WxH [--method coherence|wei-levoy] [--levels L] [--neighbourhood N]
+//   [--search exhaustive|tree] [--jitter J] [--passes P] [--tileable] [--seed S] [--threads T]
+//   [--coords FILE] [--maps A,B,...] -o OUT
+//
+// Example-based texture synthesis on images (synth/synthesis.h). Everything is checked before
+// the work starts; every file is written whole or not at all.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/noise_options.h"
+#include "cli/progress.h"
+#include "proctex/base/error.h"
+#include "proctex/image/image_io.h"
+#include "proctex/synth/synthesis.h"
+
+namespace proctex::cli {
+namespace {
+
+struct SynthArgs {
+  std::string exemplar, size, method = "coherence", search = "tree", coords, maps, output;
+  synth::SynthOptions options;
+};
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, ','))
+    if (!part.empty()) parts.push_back(part);
+  return parts;
+}
+
+// out.png + rough.png -> out_rough.png: beside the output, in the output's format.
+std::filesystem::path companion_path(const std::filesystem::path& output, const std::filesystem::path& map) {
+  return output.parent_path() / (output.stem().string() + "_" + map.stem().string() + output.extension().string());
+}
+
+struct CompanionMap {
+  std::filesystem::path source, destination;
+  image::Image image;
+};
+
+std::vector<CompanionMap> load_companion_maps(const SynthArgs& a, const image::Image& exemplar) {
+  std::vector<CompanionMap> maps;
+  for (const std::string& name : split_commas(a.maps)) {
+    CompanionMap m{name, companion_path(a.output, name), image::read_image(name)};
+    if (m.image.width != exemplar.width || m.image.height != exemplar.height)
+      throw UserError(name + ": a companion map must be the exemplar's size, " + std::to_string(exemplar.width) + "x" +
+                      std::to_string(exemplar.height) + "; this one is " + std::to_string(m.image.width) + "x" +
+                      std::to_string(m.image.height));
+    image::check_writable_format(m.destination);
+    maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+void run_synth(SynthArgs& a) {
+  synth::SynthOptions& o = a.options;
+  const Size size = parse_size("--size", a.size);
+  o.width = size.width;
+  o.height = size.height;
+  if (a.method == "coherence") o.method = synth::Method::coherence;
+  else if (a.method == "wei-levoy") o.method = synth::Method::wei_levoy;
+  else throw UserError("--method " + a.method + ": unknown; give coherence or wei-levoy");
+  if (a.search == "tree") o.search = synth::Search::tree;
+  else if (a.search == "exhaustive") o.search = synth::Search::exhaustive;
+  else throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  image::check_writable_format(a.output);
+  if (!a.coords.empty()) image::check_writable_format(a.coords);
+
+  const image::Image exemplar = image::read_image(a.exemplar);
+  const std::vector<CompanionMap> maps = load_companion_maps(a, exemplar);
+  ProgressBar bar("synth");
+  o.progress = [&bar](double share) { bar.update(static_cast<long long>(1000.0 * share), 1000); };
+  const auto start = std::chrono::steady_clock::now();
+  synth::SynthResult result;
+  try {
+    result = synth::synthesize(exemplar, o);
+  } catch (const UserError& e) {
+    bar.finish();
+    throw UserError(a.exemplar + ": " + e.what());
+  }
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  image::write_image(result.image, a.output);
+  if (!a.coords.empty()) image::write_image(synth::coords_image(result.coords), a.coords);
+  for (const CompanionMap& m : maps) image::write_image(synth::apply_coords(result.coords, m.image), m.destination);
+  std::fprintf(stderr, "%s: %dx%d from %s (%dx%d) by %s in %.2f s, %.2f Mpixels/s\n", a.output.c_str(), o.width,
+               o.height, a.exemplar.c_str(), exemplar.width, exemplar.height, a.method.c_str(), seconds,
+               static_cast<double>(o.width) * o.height / 1e6 / seconds);
+}
+
+}  // namespace
+
+void add_synth_command(CLI::App& app) {
+  auto a = std::make_shared<SynthArgs>();
+  CLI::App* cmd = app.add_subcommand("synth", "example-based texture synthesis: a new texture like the exemplar");
+  cmd->add_option("EXEMPLAR", a->exemplar, "the exemplar image (PNG, EXR, JPEG, TIFF, NPY), at least 32x32")
+      ->required();
+  cmd->add_option("--size", a->size, "the output's size WxH (up to 16384x16384)")->required();
+  cmd->add_option("--method", a->method, "coherence (fast, the default) or wei-levoy (the reference)")
+      ->capture_default_str();
+  cmd->add_option("--levels", a->options.levels, "pyramid levels (default: down to an ~8-pixel exemplar)");
+  cmd->add_option("--neighbourhood", a->options.neighbourhood,
+                  "neighbourhood side, odd (default 5 for coherence, 9 for wei-levoy)");
+  cmd->add_option("--search", a->search, "wei-levoy's search: tree (k-d tree on PCA) or exhaustive")
+      ->capture_default_str();
+  cmd->add_option("--jitter", a->options.jitter, "coherence: how far coordinates scatter per level, 0 to 1")
+      ->capture_default_str();
+  cmd->add_option("--passes", a->options.passes, "coherence: correction passes per level")->capture_default_str();
+  cmd->add_option("--similar", a->options.similar,
+                  "coherence: how many similar exemplar pixels each candidate brings (k-coherence)")
+      ->capture_default_str();
+  cmd->add_flag("--tileable", a->options.tileable, "make the output wrap seamlessly");
+  cmd->add_option("--seed", a->options.seed, "random seed")->capture_default_str();
+  cmd->add_option("--threads", a->options.threads, "threads (0: all); the output is the same for any number")
+      ->capture_default_str();
+  cmd->add_option("--coords", a->coords, "also write the exemplar coordinate (x, y) of every pixel (.exr or .npy)");
+  cmd->add_option("--maps", a->maps,
+                  "companion maps of the exemplar (comma-separated), each synthesised with the same coordinates "
+                  "and written beside the output as OUT_NAME");
+  cmd->add_option("-o,--output", a->output, "the output image (.png, .exr or .npy)")->required();
+  cmd->callback([a] { run_synth(*a); });
+}
+
+}  // namespace proctex::cli

@@ -1,0 +1,197 @@
+#include "proctex/synth/coherence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "proctex/base/hash.h"
+#include "proctex/base/parallel.h"
+#include "proctex/synth/appearance.h"
+#include "proctex/synth/neighbourhood.h"
+#include "proctex/synth/pyramid.h"
+
+namespace proctex::synth {
+namespace {
+
+// The coarsest level gets more passes: it starts from noise, not from a coarser answer.
+constexpr int kCoarsestExtraPasses = 2;
+// A similar pixel must match half as well again as a pixel that continues a neighbour's patch
+// to be taken: without the bias, near-equal matches a few pixels apart break patches up.
+constexpr float kSimilarPenalty = 1.5f;
+
+struct LevelGrid {
+  int width, height;  // the output at this level
+  int ew, eh;         // the exemplar at this level
+  bool wrap;
+};
+
+Coord clamped(int x, int y, const LevelGrid& g) {
+  return Coord{static_cast<std::uint16_t>(std::clamp(x, 0, g.ew - 1)),
+               static_cast<std::uint16_t>(std::clamp(y, 0, g.eh - 1))};
+}
+
+// The coordinate of output pixel (x, y), which may lie outside the output: wrapped when the
+// output is tileable, otherwise the nearest pixel's patch continued outwards.
+Coord neighbour(const CoordMap& s, int x, int y, const LevelGrid& g) {
+  if (x >= 0 && y >= 0 && x < g.width && y < g.height) return s.at(x, y);
+  if (g.wrap) return s.at(edge_index(x, g.width, Edges::wrap), edge_index(y, g.height, Edges::wrap));
+  const int cx = std::clamp(x, 0, g.width - 1), cy = std::clamp(y, 0, g.height - 1);
+  const Coord c = s.at(cx, cy);
+  return clamped(c.x + (x - cx), c.y + (y - cy), g);
+}
+
+float match_distance(const float* a, const float* b) {
+  float sum = 0.0f;
+  for (int k = 0; k < kMatchDims; ++k) {
+    const float d = a[k] - b[k];
+    sum += d * d;
+  }
+  return sum;
+}
+
+// One pixel's correction: the best of its coherent candidates.
+Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const AppearanceLevel& a) {
+  float query[kMatchDims];
+  Coord around[kMatchTaps];
+  int tap = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx, ++tap) {
+      around[tap] = neighbour(s, x + dx, y + dy, g);
+      const float* f = a.feature(around[tap].x, around[tap].y);
+      std::copy(f, f + kFeatureDims, query + tap * kFeatureDims);
+    }
+  constexpr int kMaxCandidates = kMatchTaps * 9;
+  std::uint32_t candidates[kMaxCandidates];
+  float weights[kMaxCandidates];
+  int count = 0;
+  const auto add = [&](std::uint32_t u, float weight) {
+    for (int i = 0; i < count; ++i)
+      if (candidates[i] == u) {
+        weights[i] = std::min(weights[i], weight);
+        return;
+      }
+    if (count < kMaxCandidates) {
+      candidates[count] = u;
+      weights[count++] = weight;
+    }
+  };
+  tap = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx, ++tap) {
+      const int ux = around[tap].x - dx, uy = around[tap].y - dy;
+      if (ux < 0 || uy < 0 || ux >= g.ew || uy >= g.eh) continue;
+      const std::uint32_t u = static_cast<std::uint32_t>(uy) * static_cast<std::uint32_t>(g.ew) + static_cast<std::uint32_t>(ux);
+      add(u, 1.0f);
+      for (int k = 0; k < a.k; ++k)
+        add(a.similar[static_cast<std::size_t>(u) * static_cast<std::size_t>(a.k) + static_cast<std::size_t>(k)],
+            kSimilarPenalty);
+    }
+  std::uint32_t best = candidates[0];
+  float best_distance = weights[0] * match_distance(a.matches.row(best), query);
+  for (int i = 1; i < count; ++i) {
+    const float d = weights[i] * match_distance(a.matches.row(candidates[i]), query);
+    if (d < best_distance || (d == best_distance && candidates[i] < best)) {
+      best = candidates[i];
+      best_distance = d;
+    }
+  }
+  return Coord{static_cast<std::uint16_t>(best % static_cast<std::uint32_t>(g.ew)),
+               static_cast<std::uint16_t>(best / static_cast<std::uint32_t>(g.ew))};
+}
+
+void correct(CoordMap& s, const LevelGrid& g, const AppearanceLevel& a, int threads) {
+  static constexpr int kParities[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  for (const auto& parity : kParities) {
+    const int px = parity[0], py = parity[1];
+    const std::size_t rows = static_cast<std::size_t>((g.height - py + 1) / 2);
+    parallel_for_chunks(rows, 4, threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t r = begin; r < end; ++r) {
+        const int y = 2 * static_cast<int>(r) + py;
+        for (int x = px; x < g.width; x += 2) s.at(x, y) = best_candidate(s, x, y, g, a);
+      }
+    });
+  }
+}
+
+float hashed_unit(std::uint64_t seed, int level, int x, int y, int axis) {
+  const std::uint64_t key = mix64(seed ^ mix64((static_cast<std::uint64_t>(level) << 56) ^
+                                               (static_cast<std::uint64_t>(axis) << 48) ^
+                                               (static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 24) ^
+                                               static_cast<std::uint64_t>(static_cast<std::uint32_t>(x))));
+  return static_cast<float>(key >> 40) * (2.0f / 16777216.0f) - 1.0f;  // [-1, 1)
+}
+
+// The exemplar tiled over the output from a seeded offset (Lefebvre and Hoppe's start: all
+// coordinates from one point, upsampled): the coarse structure is the exemplar's own, and the
+// jitter and corrections then break up the repetition and mend the tiles' seams.
+CoordMap tiled_start(const LevelGrid& g, std::uint64_t seed, int level) {
+  const int ox = static_cast<int>(0.5f * (hashed_unit(seed, level, -1, -1, 0) + 1.0f) * static_cast<float>(g.ew));
+  const int oy = static_cast<int>(0.5f * (hashed_unit(seed, level, -1, -1, 1) + 1.0f) * static_cast<float>(g.eh));
+  CoordMap s(g.width, g.height);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) s.at(x, y) = clamped((x + ox) % g.ew, (y + oy) % g.eh, g);
+  return s;
+}
+
+CoordMap upsample(const CoordMap& coarse, const LevelGrid& g) {
+  CoordMap s(g.width, g.height);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const Coord parent = coarse.at(std::min(x / 2, coarse.width - 1), std::min(y / 2, coarse.height - 1));
+      s.at(x, y) = clamped(2 * parent.x + (x & 1), 2 * parent.y + (y & 1), g);
+    }
+  return s;
+}
+
+void jitter(CoordMap& s, const LevelGrid& g, float amount, std::uint64_t seed, int level) {
+  if (amount <= 0.0f) return;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const Coord c = s.at(x, y);
+      const int jx = static_cast<int>(std::lround(2.0f * amount * hashed_unit(seed, level, x, y, 2)));
+      const int jy = static_cast<int>(std::lround(2.0f * amount * hashed_unit(seed, level, x, y, 3)));
+      s.at(x, y) = clamped(c.x + jx, c.y + jy, g);
+    }
+}
+
+}  // namespace
+
+CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& options, int levels) {
+  const std::vector<image::Image> pyramid = gaussian_pyramid(exemplar, levels, Edges::mirror);
+  levels = static_cast<int>(pyramid.size());
+  std::vector<LevelGrid> grids(static_cast<std::size_t>(levels));
+  int w = options.width, h = options.height;
+  double total_work = 0.0;
+  for (int l = 0; l < levels; ++l) {
+    grids[static_cast<std::size_t>(l)] = LevelGrid{w, h, pyramid[static_cast<std::size_t>(l)].width,
+                                                   pyramid[static_cast<std::size_t>(l)].height, options.tileable};
+    total_work += static_cast<double>(w) * h * (options.passes + (l == levels - 1 ? kCoarsestExtraPasses : 0));
+    w = (w + 1) / 2;
+    h = (h + 1) / 2;
+  }
+  const int neighbourhood = options.neighbourhood > 0 ? options.neighbourhood : 5;
+  double done = 0.0;
+  CoordMap s;
+  for (int l = levels - 1; l >= 0; --l) {
+    const LevelGrid& g = grids[static_cast<std::size_t>(l)];
+    const AppearanceLevel a =
+        appearance_level(pyramid[static_cast<std::size_t>(l)], neighbourhood, options.similar, options.threads);
+    int passes = options.passes;
+    if (l == levels - 1) {
+      s = tiled_start(g, options.seed, l);
+      jitter(s, g, options.jitter, options.seed, l);
+      passes += kCoarsestExtraPasses;
+    } else {
+      s = upsample(s, g);
+      if (l > 0) jitter(s, g, options.jitter, options.seed, l);
+    }
+    for (int p = 0; p < passes; ++p) {
+      correct(s, g, a, options.threads);
+      done += static_cast<double>(g.width) * g.height;
+      if (options.progress) options.progress(done / total_work);
+    }
+  }
+  return s;
+}
+
+}  // namespace proctex::synth

@@ -8,6 +8,7 @@ add_library(proctex_synth
   score.cpp
   neighbourhood.cpp
   appearance.cpp
+  exemplar_edges.cpp
   coherence.cpp
   wei_levoy.cpp
   synthesis.cpp)

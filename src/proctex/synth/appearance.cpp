@@ -9,11 +9,11 @@
 
 namespace proctex::synth {
 
-AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood, int k, int threads) {
+AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood, Edges edges, int k, int threads) {
   AppearanceLevel level;
   level.width = exemplar.width;
   level.height = exemplar.height;
-  const VectorSet colours = all_neighbourhoods(exemplar, square_offsets(neighbourhood), Edges::mirror);
+  const VectorSet colours = all_neighbourhoods(exemplar, square_offsets(neighbourhood), edges);
   const Pca pca = principal_axes(colours);
   const int keep = std::min(kFeatureDims, colours.dims);
   const std::size_t n = exemplar.pixel_count();
@@ -28,8 +28,8 @@ AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood
       float* out = level.matches.row(static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) +
                                      static_cast<std::size_t>(x));
       for (const Offset& o : square_offsets(3)) {
-        const float* f = level.feature(edge_index(x + o.dx, level.width, Edges::mirror),
-                                       edge_index(y + o.dy, level.height, Edges::mirror));
+        const float* f = level.feature(edge_index(x + o.dx, level.width, edges),
+                                       edge_index(y + o.dy, level.height, edges));
         out = std::copy(f, f + kFeatureDims, out);
       }
     }
@@ -43,7 +43,12 @@ AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood
       const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
       const auto too_close = [&](std::uint32_t j) {
         const int jx = static_cast<int>(j % static_cast<std::uint32_t>(w)), jy = static_cast<int>(j / static_cast<std::uint32_t>(w));
-        return std::abs(jx - x) < 2 && std::abs(jy - y) < 2;
+        int ax = std::abs(jx - x), ay = std::abs(jy - y);
+        if (edges == Edges::wrap) {
+          ax = std::min(ax, w - ax);
+          ay = std::min(ay, level.height - ay);
+        }
+        return ax < 2 && ay < 2;
       };
       search.nearest_k(level.matches.row(i), k, too_close, &level.similar[i * static_cast<std::size_t>(k)],
                        static_cast<std::uint32_t>(i));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "proctex/image/image.h"
+#include "proctex/synth/pyramid.h"
 #include "proctex/synth/vector_set.h"
 
 namespace proctex::synth {
@@ -19,9 +20,9 @@ inline constexpr int kMatchDims = kFeatureDims * kMatchTaps;
 struct AppearanceLevel {
   int width = 0, height = 0;
   std::vector<float> features;  // width * height * kFeatureDims
-  VectorSet matches;            // per pixel, the 3x3 features around it (kMatchDims), mirrored at the edges
+  VectorSet matches;            // per pixel, the 3x3 features around it (kMatchDims)
   // For each pixel, up to k other pixels whose match vectors are nearest (Tong et al. 2002's
-  // k-coherence sets), excluding pixels closer than 2 in x and y; each row has k entries, padded
+  // k-coherence sets), excluding pixels closer than 2 in x and y (around the wrap too); each row has k entries, padded
   // with the pixel itself when the exemplar is too small.
   std::vector<std::uint32_t> similar;
   int k = 0;
@@ -32,7 +33,8 @@ struct AppearanceLevel {
   }
 };
 
-// `neighbourhood`: the side of the colour square each feature summarises (odd).
-AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood, int k, int threads);
+// `neighbourhood`: the side of the colour square each feature summarises (odd); `edges`: how
+// squares past the exemplar's edge are read (wrap for a seamless exemplar).
+AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood, Edges edges, int k, int threads);
 
 }  // namespace proctex::synth

@@ -7,6 +7,7 @@
 #include "proctex/base/hash.h"
 #include "proctex/base/parallel.h"
 #include "proctex/synth/appearance.h"
+#include "proctex/synth/exemplar_edges.h"
 #include "proctex/synth/neighbourhood.h"
 #include "proctex/synth/pyramid.h"
 
@@ -22,10 +23,15 @@ constexpr float kSimilarPenalty = 1.5f;
 struct LevelGrid {
   int width, height;  // the output at this level
   int ew, eh;         // the exemplar at this level
-  bool wrap;
+  bool wrap;          // the output is a torus
+  Edges exemplar;     // the exemplar is a torus (wrap) or not (mirror)
 };
 
+// An exemplar pixel from any integer position: around a seamless exemplar's wrap, else clamped.
 Coord clamped(int x, int y, const LevelGrid& g) {
+  if (g.exemplar == Edges::wrap)
+    return Coord{static_cast<std::uint16_t>(edge_index(x, g.ew, Edges::wrap)),
+                 static_cast<std::uint16_t>(edge_index(y, g.eh, Edges::wrap))};
   return Coord{static_cast<std::uint16_t>(std::clamp(x, 0, g.ew - 1)),
                static_cast<std::uint16_t>(std::clamp(y, 0, g.eh - 1))};
 }
@@ -78,8 +84,13 @@ Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const 
   tap = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx, ++tap) {
-      const int ux = around[tap].x - dx, uy = around[tap].y - dy;
-      if (ux < 0 || uy < 0 || ux >= g.ew || uy >= g.eh) continue;
+      int ux = around[tap].x - dx, uy = around[tap].y - dy;
+      if (g.exemplar == Edges::wrap) {
+        ux = edge_index(ux, g.ew, Edges::wrap);
+        uy = edge_index(uy, g.eh, Edges::wrap);
+      } else if (ux < 0 || uy < 0 || ux >= g.ew || uy >= g.eh) {
+        continue;  // no pixel of the exemplar continues this neighbour's patch
+      }
       const std::uint32_t u = static_cast<std::uint32_t>(uy) * static_cast<std::uint32_t>(g.ew) + static_cast<std::uint32_t>(ux);
       add(u, 1.0f);
       for (int k = 0; k < a.k; ++k)
@@ -154,17 +165,30 @@ void jitter(CoordMap& s, const LevelGrid& g, float amount, std::uint64_t seed, i
     }
 }
 
+// Patches of an upsampled level meet more often on the edges of coarser pixels, and a tileable
+// output's wrap is always such an edge. Rolling the (toroidal) result by an odd offset puts the
+// wrap where no level's edges fall, so it looks like any other line of the texture.
+CoordMap roll_off_the_grid(const CoordMap& s, std::uint64_t seed) {
+  const int ox = (static_cast<int>(mix64(seed ^ 0x0ff5e7ull) % static_cast<std::uint64_t>(s.width)) | 1) % s.width;
+  const int oy = (static_cast<int>(mix64(seed ^ 0x0ff5e8ull) % static_cast<std::uint64_t>(s.height)) | 1) % s.height;
+  CoordMap rolled(s.width, s.height);
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) rolled.at(x, y) = s.at((x + ox) % s.width, (y + oy) % s.height);
+  return rolled;
+}
+
 }  // namespace
 
 CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& options, int levels) {
-  const std::vector<image::Image> pyramid = gaussian_pyramid(exemplar, levels, Edges::mirror);
+  const Edges edges = exemplar_edges(exemplar);
+  const std::vector<image::Image> pyramid = gaussian_pyramid(exemplar, levels, edges);
   levels = static_cast<int>(pyramid.size());
   std::vector<LevelGrid> grids(static_cast<std::size_t>(levels));
   int w = options.width, h = options.height;
   double total_work = 0.0;
   for (int l = 0; l < levels; ++l) {
     grids[static_cast<std::size_t>(l)] = LevelGrid{w, h, pyramid[static_cast<std::size_t>(l)].width,
-                                                   pyramid[static_cast<std::size_t>(l)].height, options.tileable};
+                                                   pyramid[static_cast<std::size_t>(l)].height, options.tileable, edges};
     total_work += static_cast<double>(w) * h * (options.passes + (l == levels - 1 ? kCoarsestExtraPasses : 0));
     w = (w + 1) / 2;
     h = (h + 1) / 2;
@@ -175,7 +199,7 @@ CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& 
   for (int l = levels - 1; l >= 0; --l) {
     const LevelGrid& g = grids[static_cast<std::size_t>(l)];
     const AppearanceLevel a =
-        appearance_level(pyramid[static_cast<std::size_t>(l)], neighbourhood, options.similar, options.threads);
+        appearance_level(pyramid[static_cast<std::size_t>(l)], neighbourhood, edges, options.similar, options.threads);
     int passes = options.passes;
     if (l == levels - 1) {
       s = tiled_start(g, options.seed, l);
@@ -191,7 +215,7 @@ CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& 
       if (options.progress) options.progress(done / total_work);
     }
   }
-  return s;
+  return options.tileable ? roll_off_the_grid(s, options.seed) : s;
 }
 
 }  // namespace proctex::synth

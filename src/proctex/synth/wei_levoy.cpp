@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "proctex/base/hash.h"
+#include "proctex/synth/exemplar_edges.h"
 #include "proctex/synth/neighbourhood.h"
 #include "proctex/synth/pyramid.h"
 #include "proctex/synth/search.h"
@@ -33,16 +34,18 @@ struct Candidates {
   std::vector<Coord> pixels;
 };
 
-Candidates exemplar_candidates(const image::Image& here, const image::Image* coarser, const Shape& shape, int radius) {
+Candidates exemplar_candidates(const image::Image& here, const image::Image* coarser, const Shape& shape, int radius,
+                               Edges edges) {
   Candidates c;
   c.vectors.dims = shape.dims(here.channels);
+  if (edges == Edges::wrap) radius = 0;  // a seamless exemplar has no edge to keep away from
   const int x0 = std::min(radius, here.width / 2), x1 = std::max(x0 + 1, here.width - radius);
   const int y0 = std::min(radius, here.height / 2);
   for (int y = y0; y < here.height; ++y)
     for (int x = x0; x < x1; ++x) {
       c.pixels.push_back(Coord{static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y)});
       c.vectors.data.resize(c.vectors.data.size() + static_cast<std::size_t>(c.vectors.dims));
-      gather_neighbourhood(here, coarser, x, y, shape, Edges::mirror, c.vectors.row(c.pixels.size() - 1));
+      gather_neighbourhood(here, coarser, x, y, shape, edges, c.vectors.row(c.pixels.size() - 1));
     }
   return c;
 }
@@ -65,7 +68,8 @@ void set_pixel(image::Image& out, int x, int y, const image::Image& exemplar, Co
 }  // namespace
 
 CoordMap synthesize_wei_levoy(const image::Image& exemplar, const SynthOptions& options, int levels) {
-  const std::vector<image::Image> pyramid = gaussian_pyramid(exemplar, levels, Edges::mirror);
+  const Edges edges = exemplar_edges(exemplar);
+  const std::vector<image::Image> pyramid = gaussian_pyramid(exemplar, levels, edges);
   levels = static_cast<int>(pyramid.size());
   const int n = options.neighbourhood > 0 ? options.neighbourhood : 9;
   // The parent square: about half the side, odd, at least 3 (the paper's 9x9 over 5x5).
@@ -86,7 +90,7 @@ CoordMap synthesize_wei_levoy(const image::Image& exemplar, const SynthOptions& 
     const image::Image* coarser = l + 1 < levels ? &pyramid[li + 1] : nullptr;
     const image::Image* output_coarser = l + 1 < levels ? &output[li + 1] : nullptr;
     Shape shape{causal_offsets(n), coarser ? square_offsets(parent_side) : std::vector<Offset>{}};
-    const Candidates candidates = exemplar_candidates(here, coarser, shape, n / 2);
+    const Candidates candidates = exemplar_candidates(here, coarser, shape, n / 2, edges);
     std::unique_ptr<TreeSearch> tree;
     if (options.search == Search::tree) tree = std::make_unique<TreeSearch>(candidates.vectors);
 

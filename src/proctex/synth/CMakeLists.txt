@@ -17,7 +17,7 @@ target_link_libraries(proctex_synth PUBLIC proctex::image proctex::base proctex_
 
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME synth_test HAS_SLOW
-    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp
+    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp
     LIBS proctex::synth)
   target_compile_definitions(synth_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

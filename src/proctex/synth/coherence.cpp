@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <cstdlib>
 #include <vector>
 
 #include "proctex/base/hash.h"
@@ -132,15 +134,56 @@ float hashed_unit(std::uint64_t seed, int level, int x, int y, int axis) {
   return static_cast<float>(key >> 40) * (2.0f / 16777216.0f) - 1.0f;  // [-1, 1)
 }
 
-// The exemplar tiled over the output from a seeded offset (Lefebvre and Hoppe's start: all
-// coordinates from one point, upsampled): the coarse structure is the exemplar's own, and the
-// jitter and corrections then break up the repetition and mend the tiles' seams.
-CoordMap tiled_start(const LevelGrid& g, std::uint64_t seed, int level) {
-  const int ox = static_cast<int>(0.5f * (hashed_unit(seed, level, -1, -1, 0) + 1.0f) * static_cast<float>(g.ew));
-  const int oy = static_cast<int>(0.5f * (hashed_unit(seed, level, -1, -1, 1) + 1.0f) * static_cast<float>(g.eh));
+// The coarsest level's start, in the manner of image quilting (Efros and Freeman 2001): blocks of
+// half the exemplar's side, each the exemplar from an offset chosen, of kStartTrials seeded
+// ones, to continue best the blocks already placed on its left and above (their appearance
+// across the shared edges). So the start varies, unlike a tiling, but keeps the exemplar's
+// structure across blocks (rows of bricks meet rows), and the corrections mend the rest.
+constexpr int kStartTrials = 48;
+
+float edge_cost(const CoordMap& s, int x0, int y0, int bw, int bh, int ox, int oy, const LevelGrid& g,
+                const AppearanceLevel& a) {
+  float cost = 0.0f;
+  const auto compare = [&](Coord placed, int cx, int cy) {
+    const float* f = a.feature(placed.x, placed.y);
+    const Coord c = clamped(cx, cy, g);
+    const float* h = a.feature(c.x, c.y);
+    for (int k = 0; k < kFeatureDims; ++k) cost += (f[k] - h[k]) * (f[k] - h[k]);
+  };
+  // The pixel left of the block, as the candidate would continue it, against the one placed there.
+  if (x0 > 0)
+    for (int y = y0; y < y0 + bh; ++y) compare(s.at(x0 - 1, y), ox - 1, oy + (y - y0));
+  if (y0 > 0)
+    for (int x = x0; x < x0 + bw; ++x) compare(s.at(x, y0 - 1), ox + (x - x0), oy - 1);
+  return cost;
+}
+
+CoordMap quilted_start(const LevelGrid& g, const AppearanceLevel& a, std::uint64_t seed, int level) {
+  const int b = std::max(2, std::min(g.ew, g.eh) / 2);
   CoordMap s(g.width, g.height);
-  for (int y = 0; y < g.height; ++y)
-    for (int x = 0; x < g.width; ++x) s.at(x, y) = clamped((x + ox) % g.ew, (y + oy) % g.eh, g);
+  for (int y0 = 0; y0 < g.height; y0 += b)
+    for (int x0 = 0; x0 < g.width; x0 += b) {
+      const int bw = std::min(b, g.width - x0), bh = std::min(b, g.height - y0);
+      int best_x = 0, best_y = 0;
+      float best = std::numeric_limits<float>::infinity();
+      for (int t = 0; t < kStartTrials; ++t) {
+        const int key = -(1 + t + kStartTrials * (x0 / b + 4096 * (y0 / b)));
+        // A block must fit inside an exemplar that does not wrap.
+        const int range_x = g.exemplar == Edges::wrap ? g.ew : g.ew - bw + 1;
+        const int range_y = g.exemplar == Edges::wrap ? g.eh : g.eh - bh + 1;
+        const int ox = static_cast<int>(0.5f * (hashed_unit(seed, level, key, 0, 0) + 1.0f) * static_cast<float>(range_x));
+        const int oy = static_cast<int>(0.5f * (hashed_unit(seed, level, key, 0, 1) + 1.0f) * static_cast<float>(range_y));
+        const float cost = edge_cost(s, x0, y0, bw, bh, ox, oy, g, a);
+        if (cost < best) {
+          best = cost;
+          best_x = ox;
+          best_y = oy;
+        }
+        if (x0 == 0 && y0 == 0) break;  // the first block has nothing to continue
+      }
+      for (int y = y0; y < y0 + bh; ++y)
+        for (int x = x0; x < x0 + bw; ++x) s.at(x, y) = clamped(best_x + (x - x0), best_y + (y - y0), g);
+    }
   return s;
 }
 
@@ -202,12 +245,13 @@ CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& 
         appearance_level(pyramid[static_cast<std::size_t>(l)], neighbourhood, edges, options.similar, options.threads);
     int passes = options.passes;
     if (l == levels - 1) {
-      s = tiled_start(g, options.seed, l);
+      s = quilted_start(g, a, options.seed, l);
       jitter(s, g, options.jitter, options.seed, l);
       passes += kCoarsestExtraPasses;
     } else {
       s = upsample(s, g);
-      if (l > 0) jitter(s, g, options.jitter, options.seed, l);
+      // Not on the two finest levels: there it only breaks patches into pieces that look the same.
+      if (l >= 2) jitter(s, g, options.jitter, options.seed, l);
     }
     for (int p = 0; p < passes; ++p) {
       correct(s, g, a, options.threads);

@@ -4,7 +4,8 @@
 // coherent candidates. Coarse to fine, each level:
 //   1. upsample: each pixel's coordinate doubles, its four children take the four exemplar pixels
 //      under it, so patches of the coarser level carry on;
-//   2. jitter: coordinates move by a hashed offset, so the output does not repeat the exemplar;
+//   2. jitter (all but the two finest levels): coordinates move by a hashed offset, so the output
+//      does not repeat the exemplar;
 //   3. correct: passes in which each pixel takes, of the candidates its 3x3 neighbours propose
 //      (the pixel that continues each neighbour's patch, and that pixel's k most similar), the
 //      one whose appearance neighbourhood best matches the output's around it. Each pass is four

@@ -23,37 +23,6 @@ std::vector<Exemplar> exemplars() {
   return {{"bricks", brick_texture(40, 40, 3, 1)}, {"stochastic", test_texture(40, 40, 3, 1)}};
 }
 
-// An output of the given size, each pixel copied from the exemplar pixel its coordinate names.
-struct Copy {
-  image::Image image;
-  CoordMap coords;
-};
-
-Copy tiling(const image::Image& exemplar, int width, int height) {
-  Copy out{{}, CoordMap(width, height)};
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      out.coords.at(x, y) = Coord{static_cast<std::uint16_t>(x % exemplar.width), static_cast<std::uint16_t>(y % exemplar.height)};
-  out.image = apply_coords(out.coords, exemplar);
-  return out;
-}
-
-// size x size patches from random exemplar spots pasted side by side: seams at every patch edge.
-Copy patch_paste(const image::Image& exemplar, int width, int height, int size, std::uint64_t seed) {
-  SplitMix64 rng(seed);
-  Copy out{{}, CoordMap(width, height)};
-  for (int py = 0; py < height; py += size)
-    for (int px = 0; px < width; px += size) {
-      const int sx = static_cast<int>(rng.below(static_cast<std::uint32_t>(exemplar.width - size + 1)));
-      const int sy = static_cast<int>(rng.below(static_cast<std::uint32_t>(exemplar.height - size + 1)));
-      for (int y = py; y < std::min(height, py + size); ++y)
-        for (int x = px; x < std::min(width, px + size); ++x)
-          out.coords.at(x, y) = Coord{static_cast<std::uint16_t>(sx + x - px), static_cast<std::uint16_t>(sy + y - py)};
-    }
-  out.image = apply_coords(out.coords, exemplar);
-  return out;
-}
-
 image::Image white_noise(int width, int height, int channels, std::uint64_t seed) {
   SplitMix64 rng(seed);
   image::Image out(width, height, channels);

@@ -2,11 +2,13 @@
 // Small test exemplars made in code: a smooth random field with some structure, so that
 // neighbourhoods differ but have a few strong principal axes, like real textures; and a
 // structured one, a brick wall.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 #include "proctex/base/hash.h"
 #include "proctex/image/image.h"
+#include "proctex/synth/coord_map.h"
 
 namespace proctex::synth {
 
@@ -47,6 +49,37 @@ inline image::Image brick_texture(int width, int height, int channels, std::uint
       const float rgb[3] = {mortar ? 0.78f : 0.62f * shade, mortar ? 0.76f : 0.28f * shade, mortar ? 0.70f : 0.2f * shade};
       for (int c = 0; c < channels; ++c) out.at(x, y, c) = c < 3 ? rgb[c] + grain : 1.0f;
     }
+  return out;
+}
+
+// An output of the given size, each pixel copied from the exemplar pixel its coordinate names.
+struct Copy {
+  image::Image image;
+  CoordMap coords;
+};
+
+inline Copy tiling(const image::Image& exemplar, int width, int height) {
+  Copy out{{}, CoordMap(width, height)};
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      out.coords.at(x, y) = Coord{static_cast<std::uint16_t>(x % exemplar.width), static_cast<std::uint16_t>(y % exemplar.height)};
+  out.image = apply_coords(out.coords, exemplar);
+  return out;
+}
+
+// size x size patches from random exemplar spots pasted side by side: seams at every patch edge.
+inline Copy patch_paste(const image::Image& exemplar, int width, int height, int size, std::uint64_t seed) {
+  SplitMix64 rng(seed);
+  Copy out{{}, CoordMap(width, height)};
+  for (int py = 0; py < height; py += size)
+    for (int px = 0; px < width; px += size) {
+      const int sx = static_cast<int>(rng.below(static_cast<std::uint32_t>(exemplar.width - size + 1)));
+      const int sy = static_cast<int>(rng.below(static_cast<std::uint32_t>(exemplar.height - size + 1)));
+      for (int y = py; y < std::min(height, py + size); ++y)
+        for (int x = px; x < std::min(width, px + size); ++x)
+          out.coords.at(x, y) = Coord{static_cast<std::uint16_t>(sx + x - px), static_cast<std::uint16_t>(sy + y - py)};
+    }
+  out.image = apply_coords(out.coords, exemplar);
   return out;
 }
 

@@ -39,10 +39,11 @@ void check_options(const image::Image& exemplar, const SynthOptions& o) {
   if (o.threads < 0) throw UserError("--threads " + std::to_string(o.threads) + ": must be 0 (all) or more");
 }
 
-// Down to an exemplar level of about 8 pixels across, where a few coarse features remain.
+// Down to an exemplar level 16 to 31 pixels across: coarser, a structure such as parquet's
+// squares blurs away and cannot be arranged any more.
 int default_levels(const image::Image& exemplar) {
   int side = std::min(exemplar.width, exemplar.height), levels = 1;
-  while (side >= 16) {
+  while (side >= 32) {
     side = (side + 1) / 2;
     ++levels;
   }

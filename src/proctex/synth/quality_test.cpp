@@ -52,7 +52,7 @@ TEST_P(Quality, TheDefaultMethodBeatsPatchesAndTiling) {
 }
 
 // Not leaves: its exemplar is 50 pixels across, and 16-pixel patches of it (a third of it) match
-// it slightly better on the mean (0.55 against 0.59 at 128x128) though not at the 90th percentile.
+// it slightly better on the mean (0.55 against 0.59 at 128x128).
 INSTANTIATE_TEST_SUITE_P(Exemplars, Quality,
                          ::testing::Values("bricks", "burlap", "parquet", "granite", "clouds", "bark", "rocks"));
 

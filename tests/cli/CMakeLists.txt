@@ -29,3 +29,6 @@ set_tests_properties(cli.surface PROPERTIES LABELS quick)
 add_test(NAME cli.synth_score
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_score_test.sh $<TARGET_FILE:proctex>)
 set_tests_properties(cli.synth_score PROPERTIES LABELS quick)
+add_test(NAME cli.synth
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli.synth PROPERTIES LABELS quick)

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# proctex synth from the outside: outputs in each format, the same bits on 1 and 2 threads,
+# companion maps that follow the coordinates exactly, a tileable output, the closing line, and
+# bad input (exit 2, one line naming the file or option, nothing left behind).
+# Usage: synth_test.sh PATH_TO_PROCTEX EXAMPLES_DIR
+set -u
+proctex=$1
+examples=$2
+source "$(dirname "$0")/lib.sh"
+python=/usr/bin/python3
+bricks=$examples/exemplars/bricks.png
+
+"$proctex" synth "$bricks" --size 80x64 --threads 1 -o "$dir/one.npy" --coords "$dir/coords.npy" 2>"$dir/stderr" ||
+  fail "synth: $(cat "$dir/stderr")"
+grep -q "one.npy: 80x64 from .*bricks.png (96x96) by coherence in .* s, .* Mpixels/s" "$dir/stderr" ||
+  fail "closing line: $(cat "$dir/stderr")"
+"$proctex" synth "$bricks" --size 80x64 --threads 2 -o "$dir/two.npy" 2>/dev/null || fail "synth on 2 threads"
+cmp -s "$dir/one.npy" "$dir/two.npy" || fail "1 and 2 threads differ"
+"$proctex" synth "$bricks" --size 80x64 --seed 9 -o "$dir/seed9.npy" 2>/dev/null || fail "synth --seed 9"
+cmp -s "$dir/one.npy" "$dir/seed9.npy" && fail "seeds 1 and 9 gave the same output"
+
+# A companion map (here a made-up height map of the exemplar's size) follows the coordinates.
+"$python" - "$dir" <<'EOF2' || fail "numpy inputs"
+import sys
+import numpy as np
+d = sys.argv[1]
+y, x = np.mgrid[0:96, 0:96]
+np.save(f"{d}/height.npy", ((x * 7 + y * 13) % 97 / 97.0).astype(np.float32))
+np.save(f"{d}/small.npy", np.zeros((40, 96), np.float32))
+np.save(f"{d}/tiny.npy", np.zeros((20, 20, 3), np.float32))
+EOF2
+"$proctex" synth "$bricks" --size 70x50 --maps "$dir/height.npy" -o "$dir/out.npy" --coords "$dir/c.exr" 2>/dev/null ||
+  fail "synth --maps"
+[ -f "$dir/out_height.npy" ] || fail "no out_height.npy beside out.npy: $(ls "$dir")"
+"$proctex" synth "$bricks" --size 70x50 -o "$dir/coords_of.npy" --coords "$dir/c.npy" 2>/dev/null
+"$python" - "$dir" "$bricks" <<'EOF2' || fail "companion map does not follow the coordinates"
+import sys
+import numpy as np
+d = sys.argv[1]
+c = np.load(f"{d}/c.npy").astype(int)
+h = np.load(f"{d}/height.npy")
+m = np.load(f"{d}/out_height.npy")
+assert m.shape == (50, 70), m.shape
+assert np.array_equal(m, h[c[..., 1], c[..., 0]])
+EOF2
+
+# PNG and EXR outputs; a tileable one.
+"$proctex" synth "$bricks" --size 64x64 --tileable -o "$dir/tile.png" 2>/dev/null || fail "synth --tileable .png"
+"$proctex" synth "$bricks" --size 64x64 -o "$dir/out.exr" 2>/dev/null || fail "synth .exr"
+"$proctex" synth "$bricks" --size 48x40 --method wei-levoy --levels 2 -o "$dir/wl.png" 2>/dev/null ||
+  fail "synth --method wei-levoy"
+
+synth_error() { local pattern=$1; shift; expect_error 2 "$pattern" synth "$@"; }
+synth_error "missing.png: no such file" "$dir/missing.png" --size 64x64 -o "$dir/out/x.png"
+synth_error "tiny.npy: the exemplar is 20x20; it must be at least 32x32 pixels" "$dir/tiny.npy" --size 64x64 \
+  -o "$dir/out/x.png"
+synth_error "\-\-size '0x64': width and height must be between 1 and 16384" "$bricks" --size 0x64 -o "$dir/out/x.png"
+synth_error "\-\-size '20000x64': width and height must be between 1 and 16384" "$bricks" --size 20000x64 -o "$dir/out/x.png"
+synth_error "\-\-method magic: unknown; give coherence or wei-levoy" "$bricks" --size 64x64 --method magic \
+  -o "$dir/out/x.png"
+synth_error "\-\-search fast: unknown" "$bricks" --size 64x64 --search fast -o "$dir/out/x.png"
+synth_error "small.npy: a companion map must be the exemplar's size, 96x96; this one is 96x40" "$bricks" \
+  --size 64x64 --maps "$dir/small.npy" -o "$dir/out/x.png"
+synth_error "x.jpg: cannot write" "$bricks" --size 64x64 -o "$dir/out/x.jpg"
+synth_error "\-\-neighbourhood 4: give an odd size" "$bricks" --size 64x64 --neighbourhood 4 -o "$dir/out/x.png"
+synth_error "\-\-jitter 3: give 0 to 1" "$bricks" --size 64x64 --jitter 3 -o "$dir/out/x.png"
+
+[ "$failures" -eq 0 ] || exit 1
+echo "synth: all checks passed"

@@ -36,7 +36,7 @@ AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood
 
   level.k = k;
   level.similar.resize(n * static_cast<std::size_t>(k));
-  const TreeSearch search(level.matches, 0.97, 12);
+  const TreeSearch search(level.matches, 0.97, 8);
   const int w = level.width;
   parallel_for_chunks(n, 1024, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {

@@ -48,12 +48,17 @@ Coord neighbour(const CoordMap& s, int x, int y, const LevelGrid& g) {
   return clamped(c.x + (x - cx), c.y + (y - cy), g);
 }
 
+// Eight running sums, one per feature dimension, so the compiler keeps them in one vector
+// register (a single running sum is a chain of dependent adds it may not reorder).
 float match_distance(const float* a, const float* b) {
+  float lanes[kFeatureDims] = {};
+  for (int tap = 0; tap < kMatchTaps; ++tap)
+    for (int k = 0; k < kFeatureDims; ++k) {
+      const float d = a[tap * kFeatureDims + k] - b[tap * kFeatureDims + k];
+      lanes[k] += d * d;
+    }
   float sum = 0.0f;
-  for (int k = 0; k < kMatchDims; ++k) {
-    const float d = a[k] - b[k];
-    sum += d * d;
-  }
+  for (float lane : lanes) sum += lane;
   return sum;
 }
 

@@ -24,8 +24,13 @@ class KdTree {
                                                      VectorSetAdaptor, -1, std::uint32_t>;
   explicit KdTree(const VectorSet& set)
       : adaptor_{&set}, index_(set.dims, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
-  std::size_t knn(const float* query, std::size_t k, std::uint32_t* indices, float* distances) const {
-    return index_.knnSearch(query, k, indices, distances);
+  // eps > 0: nanoflann's approximate search, whose answers are within (1 + eps) of the true
+  // distances.
+  std::size_t knn(const float* query, std::size_t k, std::uint32_t* indices, float* distances, float eps = 0.0f) const {
+    nanoflann::KNNResultSet<float, std::uint32_t> result(k);
+    result.init(indices, distances);
+    index_.findNeighbors(result, query, nanoflann::SearchParams(32, eps));
+    return result.size();
   }
 
  private:
@@ -63,10 +68,11 @@ void TreeSearch::nearest_k(const float* query, int k, const std::function<bool(s
   std::vector<float> q(static_cast<std::size_t>(reduced_.dims));
   pca_.project(query, q.data(), reduced_.dims);
   const std::size_t wanted = k == 1 && !excluded ? static_cast<std::size_t>(rerank_)
-                                                 : 4 * static_cast<std::size_t>(k) + 16;
+                                                 : 2 * static_cast<std::size_t>(k) + 8;
   std::vector<std::uint32_t> indices(wanted);
   std::vector<float> distances(wanted);
-  const std::size_t found = tree_->knn(q.data(), wanted, indices.data(), distances.data());
+  // Only the many-neighbour (k-coherence) queries are approximate; the ranking below is exact.
+  const std::size_t found = tree_->knn(q.data(), wanted, indices.data(), distances.data(), k > 1 ? 1.0f : 0.0f);
   std::vector<Match> ranked;
   for (std::size_t i = 0; i < found; ++i) {
     if (excluded && excluded(indices[i])) continue;

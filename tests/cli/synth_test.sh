@@ -44,6 +44,25 @@ assert m.shape == (50, 70), m.shape
 assert np.array_equal(m, h[c[..., 1], c[..., 0]])
 EOF2
 
+# Exemplars with alpha (RGBA .npy) and 16-bit PNG are read and synthesised in all their channels.
+"$python" - "$dir" <<'EOF2' || fail "numpy inputs"
+import struct, sys, zlib
+import numpy as np
+d = sys.argv[1]
+y, x = np.mgrid[0:40, 0:48]
+rgba = np.stack([x / 47, y / 39, (x + y) % 7 / 6, (x % 5 == 0) * 1.0], axis=-1).astype(np.float32)
+np.save(f"{d}/rgba.npy", rgba)
+grey16 = ((np.sin(x * 0.7) * np.cos(y * 0.5) + 1) * 32767).astype(">u2")
+raw = b"".join(b"\0" + grey16[r].tobytes() for r in range(40))
+chunk = lambda t, b: struct.pack(">I", len(b)) + t + b + struct.pack(">I", zlib.crc32(t + b))
+png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 48, 40, 16, 0, 0, 0, 0))
+open(f"{d}/grey16.png", "wb").write(png + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+EOF2
+"$proctex" synth "$dir/rgba.npy" --size 60x50 -o "$dir/rgba_out.npy" 2>/dev/null || fail "synth an RGBA exemplar"
+"$python" -c 'import numpy as np, sys; a = np.load(sys.argv[1]); assert a.shape == (50, 60, 4), a.shape' \
+  "$dir/rgba_out.npy" || fail "RGBA output is not 60x50x4"
+"$proctex" synth "$dir/grey16.png" --size 64x64 -o "$dir/grey_out.npy" 2>/dev/null || fail "synth a 16-bit PNG"
+
 # PNG and EXR outputs; a tileable one.
 "$proctex" synth "$bricks" --size 64x64 --tileable -o "$dir/tile.png" 2>/dev/null || fail "synth --tileable .png"
 "$proctex" synth "$bricks" --size 64x64 -o "$dir/out.exr" 2>/dev/null || fail "synth .exr"

@@ -112,7 +112,7 @@ void add_synth_command(CLI::App& app) {
                   "neighbourhood side, odd (default 5 for coherence, 9 for wei-levoy)");
   cmd->add_option("--search", a->search, "wei-levoy's search: tree (k-d tree on PCA) or exhaustive")
       ->capture_default_str();
-  cmd->add_option("--jitter", a->options.jitter, "coherence: how far coordinates scatter per level, 0 to 1")
+  cmd->add_option("--jitter", a->options.jitter, "coherence: extra scatter of coordinates on the coarse levels, 0 (none) to 1 (up to 2 pixels there)")
       ->capture_default_str();
   cmd->add_option("--passes", a->options.passes, "coherence: correction passes per level")->capture_default_str();
   cmd->add_option("--similar", a->options.similar,

@@ -8,36 +8,27 @@
 #include "proctex/synth/search.h"
 
 namespace proctex::synth {
+namespace {
 
-AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood, Edges edges, int k, int threads) {
-  AppearanceLevel level;
-  level.width = exemplar.width;
-  level.height = exemplar.height;
-  const VectorSet colours = all_neighbourhoods(exemplar, square_offsets(neighbourhood), edges);
-  const Pca pca = principal_axes(colours);
-  const int keep = std::min(kFeatureDims, colours.dims);
-  const std::size_t n = exemplar.pixel_count();
-  level.features.assign(n * kFeatureDims, 0.0f);
-  // Fewer channels than kFeatureDims (a grey 1x1 level) leave the rest 0, which matches anything equally.
-  for (std::size_t i = 0; i < n; ++i) pca.project(colours.row(i), &level.features[i * kFeatureDims], keep);
-
-  level.matches.dims = kMatchDims;
-  level.matches.data.resize(n * kMatchDims);
-  for (int y = 0; y < level.height; ++y)
-    for (int x = 0; x < level.width; ++x) {
-      float* out = level.matches.row(static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) +
-                                     static_cast<std::size_t>(x));
-      for (const Offset& o : square_offsets(3)) {
-        const float* f = level.feature(edge_index(x + o.dx, level.width, edges),
-                                       edge_index(y + o.dy, level.height, edges));
-        out = std::copy(f, f + kFeatureDims, out);
-      }
+// Fills matches from taps, then the k-coherence sets.
+void finish_space(MatchSpace& space, Edges edges, int k, int threads) {
+  const int w = space.width, h = space.height, side = space.side, r = side / 2;
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  space.matches.dims = padded_match_dims(side, space.tap_dims);
+  space.matches.data.assign(n * static_cast<std::size_t>(space.matches.dims), 0.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* out = space.matches.row(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x));
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          const float* t = space.tap(edge_index(x + dx, w, edges), edge_index(y + dy, h, edges));
+          out = std::copy(t, t + space.tap_dims, out);
+        }
     }
 
-  level.k = k;
-  level.similar.resize(n * static_cast<std::size_t>(k));
-  const TreeSearch search(level.matches, 0.97, 8);
-  const int w = level.width;
+  space.k = k;
+  space.similar.resize(n * static_cast<std::size_t>(k));
+  const TreeSearch search(space.matches, 0.97, 8);
   parallel_for_chunks(n, 1024, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
@@ -46,15 +37,44 @@ AppearanceLevel appearance_level(const image::Image& exemplar, int neighbourhood
         int ax = std::abs(jx - x), ay = std::abs(jy - y);
         if (edges == Edges::wrap) {
           ax = std::min(ax, w - ax);
-          ay = std::min(ay, level.height - ay);
+          ay = std::min(ay, h - ay);
         }
         return ax < 2 && ay < 2;
       };
-      search.nearest_k(level.matches.row(i), k, too_close, &level.similar[i * static_cast<std::size_t>(k)],
+      search.nearest_k(space.matches.row(i), k, too_close, &space.similar[i * static_cast<std::size_t>(k)],
                        static_cast<std::uint32_t>(i));
     }
   });
-  return level;
+}
+
+}  // namespace
+
+MatchSpace appearance_space(const image::Image& exemplar, int neighbourhood, Edges edges, int k, int threads) {
+  MatchSpace space;
+  space.width = exemplar.width;
+  space.height = exemplar.height;
+  space.tap_dims = kFeatureDims;
+  space.side = 3;
+  const VectorSet colours = all_neighbourhoods(exemplar, square_offsets(neighbourhood), edges);
+  const Pca pca = principal_axes(colours);
+  const int keep = std::min(kFeatureDims, colours.dims);
+  const std::size_t n = exemplar.pixel_count();
+  // Fewer values than kFeatureDims (a tiny grey level) leave the rest 0, which matches anything equally.
+  space.taps.assign(n * kFeatureDims, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) pca.project(colours.row(i), &space.taps[i * kFeatureDims], keep);
+  finish_space(space, edges, k, threads);
+  return space;
+}
+
+MatchSpace colour_space(const image::Image& exemplar, Edges edges, int k, int threads) {
+  MatchSpace space;
+  space.width = exemplar.width;
+  space.height = exemplar.height;
+  space.tap_dims = exemplar.channels;
+  space.side = kColourSide;
+  space.taps = exemplar.pixels;
+  finish_space(space, edges, k, threads);
+  return space;
 }
 
 }  // namespace proctex::synth

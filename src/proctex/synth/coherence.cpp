@@ -48,13 +48,13 @@ Coord neighbour(const CoordMap& s, int x, int y, const LevelGrid& g) {
   return clamped(c.x + (x - cx), c.y + (y - cy), g);
 }
 
-// Eight running sums, one per feature dimension, so the compiler keeps them in one vector
-// register (a single running sum is a chain of dependent adds it may not reorder).
-float match_distance(const float* a, const float* b) {
-  float lanes[kFeatureDims] = {};
-  for (int tap = 0; tap < kMatchTaps; ++tap)
-    for (int k = 0; k < kFeatureDims; ++k) {
-      const float d = a[tap * kFeatureDims + k] - b[tap * kFeatureDims + k];
+// Eight running sums, so the compiler keeps them in one vector register (a single running sum
+// is a chain of dependent adds it may not reorder). dims is a multiple of 8.
+float match_distance(const float* a, const float* b, int dims) {
+  float lanes[8] = {};
+  for (int i = 0; i < dims; i += 8)
+    for (int k = 0; k < 8; ++k) {
+      const float d = a[i + k] - b[i + k];
       lanes[k] += d * d;
     }
   float sum = 0.0f;
@@ -63,17 +63,18 @@ float match_distance(const float* a, const float* b) {
 }
 
 // One pixel's correction: the best of its coherent candidates.
-Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const AppearanceLevel& a) {
-  float query[kMatchDims];
-  Coord around[kMatchTaps];
-  int tap = 0;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx, ++tap) {
-      around[tap] = neighbour(s, x + dx, y + dy, g);
-      const float* f = a.feature(around[tap].x, around[tap].y);
-      std::copy(f, f + kFeatureDims, query + tap * kFeatureDims);
+Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const MatchSpace& a) {
+  const int dims = a.matches.dims, r = a.side / 2;
+  float query[kMaxMatchDims] = {};
+  float* out = query;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Coord c = neighbour(s, x + dx, y + dy, g);
+      const float* t = a.tap(c.x, c.y);
+      out = std::copy(t, t + a.tap_dims, out);
     }
-  constexpr int kMaxCandidates = kMatchTaps * 9;
+  // Candidates come from the 3x3 neighbours: each one's patch continued, and its similar pixels.
+  constexpr int kMaxCandidates = 9 * 9;
   std::uint32_t candidates[kMaxCandidates];
   float weights[kMaxCandidates];
   int count = 0;
@@ -88,10 +89,10 @@ Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const 
       weights[count++] = weight;
     }
   };
-  tap = 0;
   for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx, ++tap) {
-      int ux = around[tap].x - dx, uy = around[tap].y - dy;
+    for (int dx = -1; dx <= 1; ++dx) {
+      const Coord n = neighbour(s, x + dx, y + dy, g);
+      int ux = n.x - dx, uy = n.y - dy;
       if (g.exemplar == Edges::wrap) {
         ux = edge_index(ux, g.ew, Edges::wrap);
         uy = edge_index(uy, g.eh, Edges::wrap);
@@ -105,9 +106,9 @@ Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const 
             kSimilarPenalty);
     }
   std::uint32_t best = candidates[0];
-  float best_distance = weights[0] * match_distance(a.matches.row(best), query);
+  float best_distance = weights[0] * match_distance(a.matches.row(best), query, dims);
   for (int i = 1; i < count; ++i) {
-    const float d = weights[i] * match_distance(a.matches.row(candidates[i]), query);
+    const float d = weights[i] * match_distance(a.matches.row(candidates[i]), query, dims);
     if (d < best_distance || (d == best_distance && candidates[i] < best)) {
       best = candidates[i];
       best_distance = d;
@@ -117,7 +118,7 @@ Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const 
                static_cast<std::uint16_t>(best / static_cast<std::uint32_t>(g.ew))};
 }
 
-void correct(CoordMap& s, const LevelGrid& g, const AppearanceLevel& a, int threads) {
+void correct(CoordMap& s, const LevelGrid& g, const MatchSpace& a, int threads) {
   static constexpr int kParities[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
   for (const auto& parity : kParities) {
     const int px = parity[0], py = parity[1];
@@ -140,20 +141,20 @@ float hashed_unit(std::uint64_t seed, int level, int x, int y, int axis) {
 }
 
 // The coarsest level's start, in the manner of image quilting (Efros and Freeman 2001): blocks of
-// half the exemplar's side, each the exemplar from an offset chosen, of kStartTrials seeded
+// two thirds of the exemplar's side (half, if it does not wrap), each the exemplar from an offset chosen, of kStartTrials seeded
 // ones, to continue best the blocks already placed on its left and above (their appearance
 // across the shared edges). So the start varies, unlike a tiling, but keeps the exemplar's
 // structure across blocks (rows of bricks meet rows), and the corrections mend the rest.
 constexpr int kStartTrials = 48;
 
 float edge_cost(const CoordMap& s, int x0, int y0, int bw, int bh, int ox, int oy, const LevelGrid& g,
-                const AppearanceLevel& a) {
+                const MatchSpace& a) {
   float cost = 0.0f;
   const auto compare = [&](Coord placed, int cx, int cy) {
-    const float* f = a.feature(placed.x, placed.y);
+    const float* f = a.tap(placed.x, placed.y);
     const Coord c = clamped(cx, cy, g);
-    const float* h = a.feature(c.x, c.y);
-    for (int k = 0; k < kFeatureDims; ++k) cost += (f[k] - h[k]) * (f[k] - h[k]);
+    const float* h = a.tap(c.x, c.y);
+    for (int k = 0; k < a.tap_dims; ++k) cost += (f[k] - h[k]) * (f[k] - h[k]);
   };
   // The pixel left of the block, as the candidate would continue it, against the one placed there.
   if (x0 > 0)
@@ -163,8 +164,10 @@ float edge_cost(const CoordMap& s, int x0, int y0, int bw, int bh, int ox, int o
   return cost;
 }
 
-CoordMap quilted_start(const LevelGrid& g, const AppearanceLevel& a, std::uint64_t seed, int level) {
-  const int b = std::max(2, std::min(g.ew, g.eh) / 2);
+CoordMap quilted_start(const LevelGrid& g, const MatchSpace& a, std::uint64_t seed, int level) {
+  // Blocks must fit inside an exemplar that does not wrap; smaller ones leave them more places.
+  const int side = std::min(g.ew, g.eh);
+  const int b = std::max(2, g.exemplar == Edges::wrap ? 2 * side / 3 : side / 2);
   CoordMap s(g.width, g.height);
   for (int y0 = 0; y0 < g.height; y0 += b)
     for (int x0 = 0; x0 < g.width; x0 += b) {
@@ -225,6 +228,11 @@ CoordMap roll_off_the_grid(const CoordMap& s, std::uint64_t seed) {
   return rolled;
 }
 
+// The finest level matches colours (what is seen); coarser ones appearance, which sees further.
+bool use_colour(int level, const image::Image& exemplar) {
+  return level == 0 && padded_match_dims(kColourSide, exemplar.channels) <= kMaxMatchDims;
+}
+
 }  // namespace
 
 CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& options, int levels) {
@@ -246,8 +254,9 @@ CoordMap synthesize_coherence(const image::Image& exemplar, const SynthOptions& 
   CoordMap s;
   for (int l = levels - 1; l >= 0; --l) {
     const LevelGrid& g = grids[static_cast<std::size_t>(l)];
-    const AppearanceLevel a =
-        appearance_level(pyramid[static_cast<std::size_t>(l)], neighbourhood, edges, options.similar, options.threads);
+    const image::Image& level = pyramid[static_cast<std::size_t>(l)];
+    const MatchSpace a = use_colour(l, level) ? colour_space(level, edges, options.similar, options.threads)
+                                              : appearance_space(level, neighbourhood, edges, options.similar, options.threads);
     int passes = options.passes;
     if (l == levels - 1) {
       s = quilted_start(g, a, options.seed, l);

@@ -30,7 +30,7 @@ class Quality : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Quality, TheDefaultMethodBeatsPatchesAndTiling) {
   const image::Image e = exemplar(GetParam());
-  constexpr int kSize = 128;
+  constexpr int kSize = 192;
   SynthOptions options;
   options.width = options.height = kSize;
   const SynthResult synthesised = synthesize(e, options);
@@ -51,10 +51,9 @@ TEST_P(Quality, TheDefaultMethodBeatsPatchesAndTiling) {
   EXPECT_LT(ours.histogram_distance, 0.1);
 }
 
-// Not leaves: its exemplar is 50 pixels across, and 16-pixel patches of it (a third of it) match
-// it slightly better on the mean (0.55 against 0.59 at 128x128).
 INSTANTIATE_TEST_SUITE_P(Exemplars, Quality,
-                         ::testing::Values("bricks", "burlap", "parquet", "granite", "clouds", "bark", "rocks"));
+                         ::testing::Values("bricks", "burlap", "parquet", "granite", "clouds", "leaves", "bark",
+                                           "rocks"));
 
 }  // namespace
 }  // namespace proctex::synth

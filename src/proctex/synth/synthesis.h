@@ -23,7 +23,8 @@ struct SynthOptions {
   int neighbourhood = 0;  // odd; 0: 5 for coherence (the colour square an appearance vector sums up),
                           // 9 for Wei-Levoy (its causal square at the current level)
   Search search = Search::tree;  // Wei-Levoy only
-  float jitter = 0.5f;    // coherence: how far coordinates are scattered at each level, 0..1
+  float jitter = 0.0f;    // coherence: extra scatter of coordinates on the coarse levels, 0..1 (0: none;
+                          // the quilted start already varies the output)
   int passes = 2;         // coherence: correction passes per level
   int similar = 4;        // coherence: k of the k-coherence sets
   bool tileable = false;  // the output wraps seamlessly (Wei-Levoy's output always does)

@@ -72,7 +72,7 @@ void TreeSearch::nearest_k(const float* query, int k, const std::function<bool(s
   std::vector<std::uint32_t> indices(wanted);
   std::vector<float> distances(wanted);
   // Only the many-neighbour (k-coherence) queries are approximate; the ranking below is exact.
-  const std::size_t found = tree_->knn(q.data(), wanted, indices.data(), distances.data(), k > 1 ? 1.0f : 0.0f);
+  const std::size_t found = tree_->knn(q.data(), wanted, indices.data(), distances.data(), k > 1 ? 2.0f : 0.0f);
   std::vector<Match> ranked;
   for (std::size_t i = 0; i < found; ++i) {
     if (excluded && excluded(indices[i])) continue;

@@ -38,7 +38,7 @@ class TreeSearch {
   TreeSearch(TreeSearch&&) noexcept;
   Match nearest(const float* query) const;
   // The k nearest that `excluded` does not reject, nearest first (ties: lowest index), from the
-  // 2k + 8 nearest in the reduced space (for k > 1 found approximately, within twice the true
+  // 2k + 8 nearest in the reduced space (for k > 1 found approximately, within 3 times the true
   // distances there); rows with fewer found are padded with `pad`.
   void nearest_k(const float* query, int k, const std::function<bool(std::uint32_t)>& excluded,
                  std::uint32_t* out, std::uint32_t pad) const;

@@ -26,7 +26,7 @@ struct SynthOptions {
   float jitter = 0.0f;    // coherence: extra scatter of coordinates on the coarse levels, 0..1 (0: none;
                           // the quilted start already varies the output)
   int passes = 2;         // coherence: correction passes per level
-  int similar = 4;        // coherence: k of the k-coherence sets
+  int similar = 2;        // coherence: k of the k-coherence sets
   bool tileable = false;  // the output wraps seamlessly (Wei-Levoy's output always does)
   std::uint64_t seed = 1;
   int threads = 0;        // 0: all; the result is the same for any number

@@ -85,7 +85,12 @@ void TreeSearch::nearest_k(const float* query, int k, const std::function<bool(s
 }
 
 ExactSearch::ExactSearch(const VectorSet& set) : pca_(principal_axes(set)) {
-  rotated_ = project_all(set, pca_, set.dims);
+  // All the axes, then zeros up to a multiple of 8 (the scan below takes 8 at a time).
+  const VectorSet all_axes = project_all(set, pca_, set.dims);
+  rotated_.dims = (set.dims + 7) / 8 * 8;
+  rotated_.data.assign(set.size() * static_cast<std::size_t>(rotated_.dims), 0.0f);
+  for (std::size_t i = 0; i < set.size(); ++i)
+    std::copy(all_axes.row(i), all_axes.row(i) + set.dims, rotated_.row(i));
   leading_ = project_all(set, pca_, std::min(set.dims, 8));
   tree_ = std::make_unique<KdTree>(leading_);
 }
@@ -95,8 +100,8 @@ ExactSearch::ExactSearch(ExactSearch&&) noexcept = default;
 
 Match ExactSearch::nearest(const float* query, const std::function<bool(std::uint32_t)>& excluded) const {
   const int dims = rotated_.dims;
-  std::vector<float> q(static_cast<std::size_t>(dims));
-  pca_.project(query, q.data(), dims);
+  std::vector<float> q(static_cast<std::size_t>(dims), 0.0f);
+  pca_.project(query, q.data(), pca_.dims);
   Match best;
   // First guess: the tree's nearest on the leading axes that is not excluded.
   constexpr std::size_t kGuesses = 8;
@@ -108,18 +113,20 @@ Match ExactSearch::nearest(const float* query, const std::function<bool(std::uin
     const float d = distance2(rotated_.row(indices[k]), q.data(), dims);
     if (d < best.distance2) best = Match{indices[k], d};
   }
-  // Then every vector, abandoning each once its partial sum passes the best.
-  constexpr int kChunk = 8;
+  // Then every vector, abandoning each once its partial sum passes the best. Eight values at a
+  // time, summed in a fixed tree, so the compiler can use vector registers and the result stays
+  // the same on every machine.
   for (std::size_t i = 0; i < rotated_.size(); ++i) {
     const float* row = rotated_.row(i);
     float sum = 0.0f;
     int k = 0;
-    while (k < dims && sum <= best.distance2) {
-      const int end = std::min(dims, k + kChunk);
-      for (; k < end; ++k) {
-        const float d = row[k] - q[static_cast<std::size_t>(k)];
-        sum += d * d;
+    for (; k < dims && sum <= best.distance2; k += 8) {
+      float part[8];
+      for (int j = 0; j < 8; ++j) {
+        const float d = row[k + j] - q[static_cast<std::size_t>(k + j)];
+        part[j] = d * d;
       }
+      sum += ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
     }
     if (k < dims || sum > best.distance2) continue;
     if (sum == best.distance2 && i >= best.index) continue;

@@ -57,3 +57,36 @@ INSTANTIATE_TEST_SUITE_P(Exemplars, Quality,
 
 }  // namespace
 }  // namespace proctex::synth
+
+namespace proctex::synth {
+namespace {
+
+// --tileable: the neighbourhoods across the wrap match the exemplar about as well as those inside
+// (the seam ratio; its spread is wide because the interior is mostly verbatim patches, so one
+// seed's wrap may cut a patch seam or not), and far better than a plain output's wrap.
+TEST(Quality, ATileableOutputWrapsSeamlessly) {
+  for (const char* name : {"granite", "bricks"}) {
+    const image::Image e = exemplar(name);
+    double tileable_sum = 0.0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      SynthOptions options;
+      options.width = options.height = 192;
+      options.seed = seed;
+      ScoreOptions scoring;
+      scoring.tileable = true;
+      scoring.max_samples = 4096;
+      options.tileable = true;
+      const double tileable = *score_synthesis(e, synthesize(e, options).image, scoring).seam_ratio;
+      options.tileable = false;
+      const double plain = *score_synthesis(e, synthesize(e, options).image, scoring).seam_ratio;
+      std::printf("%-8s seed %d: seam ratio %.2f tileable, %.2f plain\n", name, static_cast<int>(seed), tileable, plain);
+      EXPECT_LT(tileable, 2.0) << name << " seed " << seed;
+      EXPECT_GT(plain, 2.5) << name << " seed " << seed;
+      tileable_sum += tileable;
+    }
+    EXPECT_LT(tileable_sum / 3.0, 1.3) << name;
+  }
+}
+
+}  // namespace
+}  // namespace proctex::synth

@@ -12,7 +12,8 @@ add_library(proctex_surface
   cell_ply.cpp
   pipeline.cpp
   retile.cpp
-  statistics.cpp)
+  statistics.cpp
+  hierarchy.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
 
@@ -25,6 +26,7 @@ if(PROCTEX_BUILD_TESTS)
       laplacian_test.cpp
       scan_test.cpp
       field_test.cpp
+      hierarchy_test.cpp
     LIBS proctex::surface Eigen3::Eigen)
   target_compile_definitions(surface_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

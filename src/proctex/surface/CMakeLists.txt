@@ -13,7 +13,8 @@ add_library(proctex_surface
   pipeline.cpp
   retile.cpp
   statistics.cpp
-  hierarchy.cpp)
+  hierarchy.cpp
+  direction_field.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
 
@@ -27,6 +28,7 @@ if(PROCTEX_BUILD_TESTS)
       scan_test.cpp
       field_test.cpp
       hierarchy_test.cpp
+      direction_field_test.cpp
     LIBS proctex::surface Eigen3::Eigen)
   target_compile_definitions(surface_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

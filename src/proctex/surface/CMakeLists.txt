@@ -14,7 +14,8 @@ add_library(proctex_surface
   retile.cpp
   statistics.cpp
   hierarchy.cpp
-  direction_field.cpp)
+  direction_field.cpp
+  sweep.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
 
@@ -29,6 +30,7 @@ if(PROCTEX_BUILD_TESTS)
       field_test.cpp
       hierarchy_test.cpp
       direction_field_test.cpp
+      sweep_test.cpp
     LIBS proctex::surface Eigen3::Eigen)
   target_compile_definitions(surface_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

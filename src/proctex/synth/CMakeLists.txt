@@ -11,13 +11,14 @@ add_library(proctex_synth
   exemplar_edges.cpp
   coherence.cpp
   wei_levoy.cpp
-  synthesis.cpp)
+  synthesis.cpp
+  surface_neighbourhood.cpp)
 add_library(proctex::synth ALIAS proctex_synth)
 target_link_libraries(proctex_synth PUBLIC proctex::image proctex::base proctex_options PRIVATE Eigen3::Eigen)
 
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME synth_test HAS_SLOW
-    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp
+    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp surface_neighbourhood_test.cpp
     LIBS proctex::synth)
   target_compile_definitions(synth_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -12,13 +12,15 @@ add_library(proctex_synth
   coherence.cpp
   wei_levoy.cpp
   synthesis.cpp
-  surface_neighbourhood.cpp)
+  surface_neighbourhood.cpp
+  surface_synthesis.cpp
+  surface_score.cpp)
 add_library(proctex::synth ALIAS proctex_synth)
-target_link_libraries(proctex_synth PUBLIC proctex::image proctex::base proctex_options PRIVATE Eigen3::Eigen)
+target_link_libraries(proctex_synth PUBLIC proctex::surface proctex::image proctex::base proctex_options PRIVATE Eigen3::Eigen)
 
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME synth_test HAS_SLOW
-    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp surface_neighbourhood_test.cpp
+    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp surface_neighbourhood_test.cpp surface_synthesis_test.cpp
     LIBS proctex::synth)
   target_compile_definitions(synth_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

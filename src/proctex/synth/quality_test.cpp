@@ -64,7 +64,7 @@ namespace {
 // --tileable: the neighbourhoods across the wrap match the exemplar about as well as those inside
 // (the seam ratio; its spread is wide because the interior is mostly verbatim patches, so one
 // seed's wrap may cut a patch seam or not), and far better than a plain output's wrap.
-TEST(Quality, ATileableOutputWrapsSeamlessly) {
+TEST(Quality, ATileableOutputWrapsSeamlesslySlow) {
   for (const char* name : {"granite", "bricks"}) {
     const image::Image e = exemplar(name);
     double tileable_sum = 0.0;

@@ -29,7 +29,8 @@ void flatten(const LevelMesh& mesh, const FlatFrame& frame, const float* values,
   const int n = frame.side, r = n / 2;
   std::fill(out, out + static_cast<std::ptrdiff_t>(n) * n * channels, 0.0f);
   std::fill(known, known + static_cast<std::ptrdiff_t>(n) * n, std::uint8_t{0});
-  const Vec3f origin = mesh.positions[frame.centre], normal = mesh.normals[frame.centre];
+  const Vec3f origin = frame.at_point ? frame.point : mesh.positions[frame.centre];
+  const Vec3f normal = frame.at_point ? frame.normal : mesh.normals[frame.centre];
   const Vec3f across = cross(normal, frame.along);
   // Flat coordinates in sample units: (x, y) = ((p - origin) . along, (p - origin) . across) / spacing.
   const float inverse = 1.0f / frame.spacing;

@@ -29,10 +29,14 @@ LevelMesh level_mesh(std::vector<Vec3f> positions, std::vector<Vec3f> normals,
 // centre + spacing * ((i - n/2) * along + (j - n/2) * across), across = normal x along, so the
 // grid reads like an image (x along the field, y down) seen from outside the surface.
 struct FlatFrame {
-  std::uint32_t centre = 0;  // the vertex
+  std::uint32_t centre = 0;  // the vertex the triangles are reached from
   Vec3f along;               // unit, tangent
   float spacing = 0.0f;
   int side = 0;              // n, odd
+  // The grid's centre and plane: the centre vertex's own unless given (a point of a finer level
+  // flattened on a coarser level's mesh is not one of its vertices).
+  bool at_point = false;
+  Vec3f point, normal;
 };
 
 // Reusable per-thread buffers of flatten().

@@ -19,6 +19,7 @@ add_executable(proctex
   surface_command.cpp
   surface_figures.cpp
   synth_command.cpp
+  synth_surface.cpp
   synth_score_command.cpp
   texture_loading.cpp)
 target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::synth proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base

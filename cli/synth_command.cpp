@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/noise_options.h"
 #include "cli/progress.h"
+#include "cli/synth_surface.h"
 #include "proctex/base/error.h"
 #include "proctex/image/image_io.h"
 #include "proctex/synth/synthesis.h"
@@ -25,6 +26,9 @@ namespace {
 struct SynthArgs {
   std::string exemplar, size, method = "coherence", search = "tree", coords, maps, output;
   synth::SynthOptions options;
+  // On a mesh (Turk 2001):
+  std::string mesh, direction = "along-y";
+  std::size_t vertices = 64000;
 };
 
 std::vector<std::string> split_commas(const std::string& text) {
@@ -60,7 +64,31 @@ std::vector<CompanionMap> load_companion_maps(const SynthArgs& a, const image::I
   return maps;
 }
 
+void run_synth_on_mesh(const SynthArgs& a) {
+  if (!a.size.empty()) throw UserError("--size is an image's; on a mesh give --vertices N");
+  if (!a.coords.empty() || !a.maps.empty()) throw UserError("--coords and --maps are for images, not meshes (yet)");
+  if (a.method != "coherence" && a.method != "wei-levoy")
+    throw UserError("--method " + a.method + ": unknown; give coherence or wei-levoy");
+  SurfaceSynthArgs s;
+  s.exemplar = a.exemplar;
+  s.mesh = a.mesh;
+  s.direction = a.direction;
+  s.output = a.output;
+  s.vertices = a.vertices;
+  s.levels = a.options.levels > 0 ? a.options.levels : 4;
+  s.neighbourhood = a.options.neighbourhood > 0 ? a.options.neighbourhood : 5;
+  s.passes = a.options.passes == 2 ? 1 : a.options.passes;  // 2 is the image default
+  if (a.search == "tree") s.search = synth::Search::tree;
+  else if (a.search == "exhaustive") s.search = synth::Search::exhaustive;
+  else throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  s.seed = a.options.seed;
+  s.threads = a.options.threads;
+  run_synth_surface(s);
+}
+
 void run_synth(SynthArgs& a) {
+  if (!a.mesh.empty()) return run_synth_on_mesh(a);
+  if (a.size.empty()) throw UserError("give --size WxH (or --mesh MESH to grow the texture on a surface)");
   synth::SynthOptions& o = a.options;
   const Size size = parse_size("--size", a.size);
   o.width = size.width;
@@ -104,7 +132,14 @@ void add_synth_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("synth", "example-based texture synthesis: a new texture like the exemplar");
   cmd->add_option("EXEMPLAR", a->exemplar, "the exemplar image (PNG, EXR, JPEG, TIFF, NPY), at least 32x32")
       ->required();
-  cmd->add_option("--size", a->size, "the output's size WxH (up to 16384x16384)")->required();
+  cmd->add_option("--size", a->size, "the output's size WxH (up to 16384x16384)");
+  cmd->add_option("--mesh", a->mesh,
+                  "grow the texture on this mesh's surface instead (Turk 2001): OBJ, PLY, OFF, STL, glTF; -o OUT.ply");
+  cmd->add_option("--vertices", a->vertices, "on a mesh: points on the finest level")->capture_default_str();
+  cmd->add_option("--direction", a->direction,
+                  "on a mesh: the field the exemplar's x follows: along-x|y|z, around-x|y|z, KEYS.toml "
+                  "([[key]] position, direction) or TEX.ptl (out vec3 direction)")
+      ->capture_default_str();
   cmd->add_option("--method", a->method, "coherence (fast, the default) or wei-levoy (the reference)")
       ->capture_default_str();
   cmd->add_option("--levels", a->options.levels, "pyramid levels (default: down to an ~8-pixel exemplar)");
@@ -126,7 +161,7 @@ void add_synth_command(CLI::App& app) {
   cmd->add_option("--maps", a->maps,
                   "companion maps of the exemplar (comma-separated), each synthesised with the same coordinates "
                   "and written beside the output as OUT_NAME");
-  cmd->add_option("-o,--output", a->output, "the output image (.png, .exr or .npy)")->required();
+  cmd->add_option("-o,--output", a->output, "the output image (.png, .exr or .npy); with --mesh, a .ply")->required();
   cmd->callback([a] { run_synth(*a); });
 }
 

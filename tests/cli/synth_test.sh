@@ -84,5 +84,32 @@ synth_error "x.jpg: cannot write" "$bricks" --size 64x64 -o "$dir/out/x.jpg"
 synth_error "\-\-neighbourhood 4: give an odd size" "$bricks" --size 64x64 --neighbourhood 4 -o "$dir/out/x.png"
 synth_error "\-\-jitter 3: give 0 to 1" "$bricks" --size 64x64 --jitter 3 -o "$dir/out/x.png"
 
+# On a mesh (Turk 2001): coloured points with their graph, a PLY numpy can read; bad input.
+ball=$examples/meshes/ball.obj
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 2000 --levels 3 --direction around-y -o "$dir/ball.ply" \
+  2>"$dir/stderr" || fail "synth --mesh: $(cat "$dir/stderr")"
+grep -q "ball.ply: 2000 points on .*ball.obj in 3 levels .*coherence on flattened neighbourhoods" "$dir/stderr" ||
+  fail "synth --mesh closing line: $(cat "$dir/stderr")"
+"$python" - "$dir/ball.ply" <<'EOF2' || fail "the coloured points PLY"
+import sys
+data = open(sys.argv[1], "rb").read()
+header = data[:data.index(b"end_header\n")].decode()
+assert "element vertex 2000" in header, header
+for p in ("property uchar red", "property uchar green", "property uchar blue", "element edge", "property int vertex1"):
+    assert p in header, p
+EOF2
+printf '[[key]]\nposition = [1, 0, 0]\ndirection = [0, 1, 0]\n' >"$dir/keys.toml"
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction "$dir/keys.toml" -o "$dir/keys.ply" \
+  2>/dev/null || fail "synth --mesh --direction KEYS.toml"
+printf '[[key]]\nposition = [1, 0]\n' >"$dir/bad_keys.toml"
+synth_error "bad_keys.toml: key 1.position must be an array of 3 numbers" "$bricks" --mesh "$ball" \
+  --vertices 1000 --direction "$dir/bad_keys.toml" -o "$dir/out/x.ply"
+synth_error "x.png: on a mesh the output is the coloured points as a PLY file" "$bricks" --mesh "$ball" \
+  -o "$dir/out/x.png"
+synth_error "\-\-direction sideways: give along-x|y|z" "$bricks" --mesh "$ball" --direction sideways -o "$dir/out/x.ply"
+synth_error "\-\-vertices 200 over 4 levels leaves 3 points" "$bricks" --mesh "$ball" --vertices 200 -o "$dir/out/x.ply"
+synth_error "missing.obj" "$bricks" --mesh "$dir/missing.obj" -o "$dir/out/x.ply"
+synth_error "give \-\-size WxH" "$bricks" -o "$dir/out/x.png"
+
 [ "$failures" -eq 0 ] || exit 1
 echo "synth: all checks passed"

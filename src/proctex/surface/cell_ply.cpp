@@ -24,7 +24,8 @@ void put(std::string& out, T value) {
 }  // namespace
 
 void write_cells_ply(const std::filesystem::path& path, const CellGraph& graph,
-                     const std::vector<NamedValues>& fields, const std::vector<float>& edge_weights) {
+                     const std::vector<NamedValues>& fields, const std::vector<float>& edge_weights,
+                     const std::vector<std::uint8_t>& rgb) {
   std::size_t pairs = 0;
   for (std::uint32_t i = 0; i < graph.size(); ++i)
     for (std::uint32_t k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) pairs += graph.neighbours[k] > i;
@@ -34,6 +35,7 @@ void write_cells_ply(const std::filesystem::path& path, const CellGraph& graph,
          << "property float x\nproperty float y\nproperty float z\n"
          << "property float nx\nproperty float ny\nproperty float nz\n";
   for (const NamedValues& f : fields) header << "property float " << f.name << "\n";
+  if (!rgb.empty()) header << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   header << "property float area\n"
          << "element edge " << pairs << "\n"
          << "property int vertex1\nproperty int vertex2\nproperty float weight\nend_header\n";
@@ -43,6 +45,7 @@ void write_cells_ply(const std::filesystem::path& path, const CellGraph& graph,
     for (int c = 0; c < 3; ++c) put(body, graph.sites[i].position[c]);
     for (int c = 0; c < 3; ++c) put(body, graph.normals[i][c]);
     for (const NamedValues& f : fields) put(body, (*f.values)[i]);
+    if (!rgb.empty()) body.append(reinterpret_cast<const char*>(&rgb[3 * i]), 3);
     put(body, graph.areas[i]);
   }
   for (std::uint32_t i = 0; i < graph.size(); ++i)

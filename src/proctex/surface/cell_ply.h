@@ -5,6 +5,7 @@
 // and a float `weight` (the neighbour graph, each pair once). The reader takes any PLY whose
 // vertices have x y z (ascii or binary, either byte order, any numeric property types), which
 // is what a field given to the renderer needs.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,9 +21,11 @@ struct NamedValues {
 };
 
 // Writes atomically (a failure leaves no file). `edge_weights` (CSR of the graph; may be empty:
-// weight 0) are written for each pair i < j.
+// weight 0) are written for each pair i < j. `rgb` (3 bytes per cell, or empty) adds 8-bit
+// red green blue vertex colours, as MeshLab and Blender show them.
 void write_cells_ply(const std::filesystem::path& path, const CellGraph& graph,
-                     const std::vector<NamedValues>& fields, const std::vector<float>& edge_weights);
+                     const std::vector<NamedValues>& fields, const std::vector<float>& edge_weights,
+                     const std::vector<std::uint8_t>& rgb = {});
 
 // The vertices of a PLY file: positions, normals (empty when it has none) and every other
 // numeric vertex property by name.

@@ -1,0 +1,21 @@
+#pragma once
+// `proctex synth EXEMPLAR --mesh MESH`: the exemplar's texture grown on the mesh's surface itself
+// (Turk 2001; synth/surface_synthesis.h), written as coloured points with their neighbour graph.
+#include <cstdint>
+#include <string>
+
+#include "proctex/synth/synthesis.h"
+
+namespace proctex::cli {
+
+struct SurfaceSynthArgs {
+  std::string exemplar, mesh, direction = "along-y", output;
+  std::size_t vertices = 64000;
+  int levels = 4, neighbourhood = 5, passes = 1, threads = 0;
+  synth::Search search = synth::Search::tree;
+  std::uint64_t seed = 1;
+};
+
+void run_synth_surface(const SurfaceSynthArgs& args);
+
+}  // namespace proctex::cli

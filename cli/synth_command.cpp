@@ -27,7 +27,7 @@ struct SynthArgs {
   std::string exemplar, size, method = "coherence", search = "tree", coords, maps, output;
   synth::SynthOptions options;
   // On a mesh (Turk 2001):
-  std::string mesh, direction = "along-y";
+  std::string mesh, direction = "along-y", stages;
   std::size_t vertices = 64000;
 };
 
@@ -74,6 +74,7 @@ void run_synth_on_mesh(const SynthArgs& a) {
   s.mesh = a.mesh;
   s.direction = a.direction;
   s.output = a.output;
+  s.stages = a.stages;
   s.vertices = a.vertices;
   s.levels = a.options.levels > 0 ? a.options.levels : 4;
   s.neighbourhood = a.options.neighbourhood > 0 ? a.options.neighbourhood : 5;
@@ -88,6 +89,7 @@ void run_synth_on_mesh(const SynthArgs& a) {
 
 void run_synth(SynthArgs& a) {
   if (!a.mesh.empty()) return run_synth_on_mesh(a);
+  if (!a.stages.empty()) throw UserError("--stages shows the levels of a synthesis on a mesh: give --mesh MESH too");
   if (a.size.empty()) throw UserError("give --size WxH (or --mesh MESH to grow the texture on a surface)");
   synth::SynthOptions& o = a.options;
   const Size size = parse_size("--size", a.size);
@@ -142,6 +144,8 @@ void add_synth_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--method", a->method, "coherence (fast, the default) or wei-levoy (the reference)")
       ->capture_default_str();
+  cmd->add_option("--stages", a->stages,
+                  "on a mesh: also write each level's coloured points, coarse to fine, as PLY and PNG into this folder");
   cmd->add_option("--levels", a->options.levels, "pyramid levels (default: down to an ~8-pixel exemplar)");
   cmd->add_option("--neighbourhood", a->options.neighbourhood,
                   "neighbourhood side, odd (default 5 for coherence, 9 for wei-levoy)");

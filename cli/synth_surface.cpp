@@ -10,12 +10,14 @@
 
 #include "cli/progress.h"
 #include "cli/rd_surface.h"
+#include "cli/surface_figures.h"
 #include "proctex/base/error.h"
 #include "proctex/image/image_io.h"
 #include "proctex/mesh/mesh_io.h"
 #include "proctex/surface/cell_ply.h"
 #include "proctex/surface/direction_field.h"
 #include "proctex/surface/hierarchy.h"
+#include "proctex/surface/retile.h"
 #include "proctex/surface/sweep.h"
 #include "proctex/synth/surface_score.h"
 #include "proctex/synth/surface_synthesis.h"
@@ -56,6 +58,43 @@ std::vector<surface::DirectionKey> read_keys(const std::string& path) {
                    vector_at(t->get("direction"), path, where + ".direction")});
   }
   return out;
+}
+
+std::vector<std::uint8_t> to_rgb(const std::vector<float>& colours, int channels) {
+  const std::size_t n = colours.size() / static_cast<std::size_t>(channels);
+  std::vector<std::uint8_t> rgb(3 * n);
+  for (std::size_t v = 0; v < n; ++v)
+    for (int k = 0; k < 3; ++k) {
+      const float value = colours[v * static_cast<std::size_t>(channels) + static_cast<std::size_t>(std::min(k, channels - 1))];
+      rgb[3 * v + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(value, 0.0f, 1.0f)));
+    }
+  return rgb;
+}
+
+// The seed's "coarse to fine" figure: each level's points as Turk's re-tiled surface in their
+// colours, level_1 the coarsest, as PLY and PNG.
+void write_stages(const std::string& folder, const mesh::TriangleMesh& loaded, const surface::PointHierarchy& h,
+                  const std::vector<synth::SurfaceSynthLevel>& levels, int channels, int threads) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error || !std::filesystem::is_directory(folder))
+    throw UserError("--stages " + folder + ": cannot make the folder (" + error.message() + ")");
+  FigureOptions options;
+  options.threads = threads;
+  options.fit = fit_transform(loaded);
+  const FigureRenderer figures(options);
+  for (int l = h.level_count() - 1, stage = 1; l >= 0; --l, ++stage) {
+    const surface::CellGraph& cells = h.levels[static_cast<std::size_t>(l)];
+    ColouredMesh m;
+    for (const surface::SurfacePoint& p : cells.sites) m.positions.push_back(p.position);
+    m.normals = cells.normals;
+    m.colors = to_rgb(levels[static_cast<std::size_t>(l)].colours, channels);
+    m.triangles = surface::retile_triangles(cells);
+    const std::string name = "level_" + std::to_string(stage) + "_" + std::to_string(cells.size());
+    const std::filesystem::path ply = std::filesystem::path(folder) / (name + ".ply");
+    m.write_ply(ply);
+    figures.render(ply, true, std::filesystem::path(folder) / (name + ".png"));
+  }
 }
 
 }  // namespace
@@ -101,13 +140,8 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
 
   const surface::CellGraph& finest = hierarchy.levels[0];
   const int channels = exemplar.channels;
-  std::vector<std::uint8_t> rgb(3 * finest.size());
-  for (std::size_t v = 0; v < finest.size(); ++v)
-    for (int k = 0; k < 3; ++k) {
-      const float value = levels[0].colours[v * static_cast<std::size_t>(channels) + static_cast<std::size_t>(std::min(k, channels - 1))];
-      rgb[3 * v + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(value, 0.0f, 1.0f)));
-    }
-  surface::write_cells_ply(a.output, finest, {}, {}, rgb);
+  surface::write_cells_ply(a.output, finest, {}, {}, to_rgb(levels[0].colours, channels));
+  if (!a.stages.empty()) write_stages(a.stages, loaded, hierarchy, levels, channels, a.threads);
   const synth::SurfaceScore score = synth::score_on_surface(exemplar, finest, field[0], levels[0].colours, nullptr, 4096, a.threads);
   std::fprintf(stderr, "%s: %zu points on %s in %d levels (points and cells %.2f s; levels", a.output.c_str(), finest.size(),
                a.mesh.c_str(), hierarchy.level_count(), points_seconds);

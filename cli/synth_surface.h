@@ -10,6 +10,7 @@ namespace proctex::cli {
 
 struct SurfaceSynthArgs {
   std::string exemplar, mesh, direction = "along-y", output;
+  std::string stages;  // a folder for the per-level pictures (empty: none)
   std::size_t vertices = 64000;
   int levels = 4, neighbourhood = 5, passes = 1, threads = 0;
   synth::Search search = synth::Search::tree;

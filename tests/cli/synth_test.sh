@@ -98,6 +98,13 @@ assert "element vertex 2000" in header, header
 for p in ("property uchar red", "property uchar green", "property uchar blue", "element edge", "property int vertex1"):
     assert p in header, p
 EOF2
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 640 --levels 2 --stages "$dir/stages" -o "$dir/staged.ply" \
+  2>/dev/null || fail "synth --mesh --stages"
+for f in level_1_160.ply level_1_160.png level_2_640.ply level_2_640.png; do
+  [ -s "$dir/stages/$f" ] || fail "--stages wrote no $f: $(ls "$dir/stages" 2>&1)"
+done
+synth_error "\-\-stages shows the levels of a synthesis on a mesh" "$bricks" --size 64x64 --stages "$dir/out/s" \
+  -o "$dir/out/x.png"
 printf '[[key]]\nposition = [1, 0, 0]\ndirection = [0, 1, 0]\n' >"$dir/keys.toml"
 "$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction "$dir/keys.toml" -o "$dir/keys.ply" \
   2>/dev/null || fail "synth --mesh --direction KEYS.toml"

@@ -105,6 +105,12 @@ for f in level_1_160.ply level_1_160.png level_2_640.ply level_2_640.png; do
 done
 synth_error "\-\-stages shows the levels of a synthesis on a mesh" "$bricks" --size 64x64 --stages "$dir/out/s" \
   -o "$dir/out/x.png"
+# The points' colours reach the renderer and a UV atlas through three surface fields.
+colour_fields=(--field "$dir/ball.ply:red" --field "$dir/ball.ply:green" --field "$dir/ball.ply:blue")
+"$proctex" bake "$examples/textures/surface_colour.ptl" --mesh "$ball" "${colour_fields[@]}" --size 128x64 \
+  -o "$dir/ball_atlas.png" 2>/dev/null || fail "bake the synthesised colours into the ball's atlas"
+"$proctex" render "$examples/textures/surface_colour.ptl" --object "$ball" "${colour_fields[@]}" --size 64x64 \
+  -o "$dir/ball.png" 2>/dev/null || fail "render the synthesised colours"
 printf '[[key]]\nposition = [1, 0, 0]\ndirection = [0, 1, 0]\n' >"$dir/keys.toml"
 "$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction "$dir/keys.toml" -o "$dir/keys.ply" \
   2>/dev/null || fail "synth --mesh --direction KEYS.toml"

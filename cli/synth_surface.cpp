@@ -19,6 +19,8 @@
 #include "proctex/surface/hierarchy.h"
 #include "proctex/surface/retile.h"
 #include "proctex/surface/sweep.h"
+#include "proctex/synth/exemplar_edges.h"
+#include "proctex/synth/pyramid.h"
 #include "proctex/synth/surface_score.h"
 #include "proctex/synth/surface_synthesis.h"
 
@@ -142,12 +144,28 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   const int channels = exemplar.channels;
   surface::write_cells_ply(a.output, finest, {}, {}, to_rgb(levels[0].colours, channels));
   if (!a.stages.empty()) write_stages(a.stages, loaded, hierarchy, levels, channels, a.threads);
-  const synth::SurfaceScore score = synth::score_on_surface(exemplar, finest, field[0], levels[0].colours, nullptr, 4096, a.threads);
+  // Each level scored against its own pyramid level (a level too small for 7x7 squares: "-").
+  const std::vector<image::Image> pyramid =
+      synth::gaussian_pyramid(exemplar, hierarchy.level_count(), synth::exemplar_edges(exemplar));
+  std::string scores;
+  for (int l = hierarchy.level_count() - 1; l >= 0; --l) {
+    const std::size_t li = static_cast<std::size_t>(l);
+    char text[32] = " -";
+    try {
+      if (li < pyramid.size()) {
+        const synth::SurfaceScore s =
+            synth::score_on_surface(pyramid[li], hierarchy.levels[li], field[li], levels[li].colours, nullptr, 4096, a.threads);
+        if (s.samples > 0) std::snprintf(text, sizeof text, " %.3f", s.coherence_mean);
+      }
+    } catch (const UserError&) {
+    }
+    scores += text;
+  }
   std::fprintf(stderr, "%s: %zu points on %s in %d levels (points and cells %.2f s; levels", a.output.c_str(), finest.size(),
                a.mesh.c_str(), hierarchy.level_count(), points_seconds);
   for (int l = hierarchy.level_count() - 1; l >= 0; --l) std::fprintf(stderr, " %.2f", levels[static_cast<std::size_t>(l)].seconds);
-  std::fprintf(stderr, " s, coarse to fine); coherence on flattened neighbourhoods %.3f; %.2f s in all\n",
-               score.coherence_mean, seconds);
+  std::fprintf(stderr, " s, coarse to fine); coherence on flattened neighbourhoods, per level%s; %.2f s in all\n",
+               scores.c_str(), seconds);
 }
 
 }  // namespace proctex::cli

@@ -28,6 +28,7 @@ struct SynthArgs {
   synth::SynthOptions options;
   // On a mesh (Turk 2001):
   std::string mesh, direction = "along-y", stages;
+  bool passes_given = false, similar_given = false;  // their defaults differ on a mesh
   std::size_t vertices = 64000;
 };
 
@@ -78,10 +79,11 @@ void run_synth_on_mesh(const SynthArgs& a) {
   s.vertices = a.vertices;
   s.levels = a.options.levels > 0 ? a.options.levels : 4;
   s.neighbourhood = a.options.neighbourhood > 0 ? a.options.neighbourhood : 5;
-  s.passes = a.options.passes == 2 ? 1 : a.options.passes;  // 2 is the image default
+  if (a.passes_given) s.passes = a.options.passes;
   if (a.search == "tree") s.search = synth::Search::tree;
   else if (a.search == "exhaustive") s.search = synth::Search::exhaustive;
   else throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  if (a.similar_given) s.similar = a.options.similar;
   s.seed = a.options.seed;
   s.threads = a.options.threads;
   run_synth_surface(s);
@@ -166,7 +168,11 @@ void add_synth_command(CLI::App& app) {
                   "companion maps of the exemplar (comma-separated), each synthesised with the same coordinates "
                   "and written beside the output as OUT_NAME");
   cmd->add_option("-o,--output", a->output, "the output image (.png, .exr or .npy); with --mesh, a .ply")->required();
-  cmd->callback([a] { run_synth(*a); });
+  cmd->callback([a, cmd] {
+    a->passes_given = cmd->count("--passes") > 0;
+    a->similar_given = cmd->count("--similar") > 0;
+    run_synth(*a);
+  });
 }
 
 }  // namespace proctex::cli

@@ -132,6 +132,7 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   options.neighbourhood = a.neighbourhood;
   options.search = a.search;
   options.passes = a.passes;
+  options.similar = a.similar;
   options.seed = a.seed;
   options.threads = a.threads;
   ProgressBar bar("synth");

@@ -12,7 +12,9 @@ struct SurfaceSynthArgs {
   std::string exemplar, mesh, direction = "along-y", output;
   std::string stages;  // a folder for the per-level pictures (empty: none)
   std::size_t vertices = 64000;
-  int levels = 4, neighbourhood = 5, passes = 1, threads = 0;
+  // similar: 8 on a surface (its candidates are fewer than an image's: 0.63 against 0.73 for 2 at
+  // 16k points, as good as exhaustive search's 0.64, for 10% more time).
+  int levels = 4, neighbourhood = 5, passes = 1, similar = 8, threads = 0;
   synth::Search search = synth::Search::tree;
   std::uint64_t seed = 1;
 };

@@ -26,7 +26,7 @@ struct SurfaceSynthOptions {
   int neighbourhood = 5;  // the side of the square at a point's own level (odd); the coarser square is 3
   Search search = Search::tree;
   int passes = 1;          // 2: a second pass per level with full neighbourhoods
-  int similar = 2;
+  int similar = 8;  // see cli/synth_surface.h
   std::uint64_t seed = 1;
   int threads = 0;
   std::function<void(double)> progress;

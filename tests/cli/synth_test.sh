@@ -86,7 +86,7 @@ synth_error "\-\-jitter 3: give 0 to 1" "$bricks" --size 64x64 --jitter 3 -o "$d
 
 # On a mesh (Turk 2001): coloured points with their graph, a PLY numpy can read; bad input.
 ball=$examples/meshes/ball.obj
-"$proctex" synth "$bricks" --mesh "$ball" --vertices 2000 --levels 3 --direction around-y -o "$dir/ball.ply" \
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 2000 --levels 3 --direction around-y --threads 2 -o "$dir/ball.ply" \
   2>"$dir/stderr" || fail "synth --mesh: $(cat "$dir/stderr")"
 grep -q "ball.ply: 2000 points on .*ball.obj in 3 levels .*coherence on flattened neighbourhoods, per level [-0-9. ]*; .* s in all" "$dir/stderr" ||
   fail "synth --mesh closing line: $(cat "$dir/stderr")"
@@ -105,6 +105,13 @@ for f in level_1_160.ply level_1_160.png level_2_640.ply level_2_640.png; do
 done
 synth_error "\-\-stages shows the levels of a synthesis on a mesh" "$bricks" --size 64x64 --stages "$dir/out/s" \
   -o "$dir/out/x.png"
+# The same bits on 1 and 2 threads, and on a scanned mesh with holes and thin ears.
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 2000 --levels 3 --direction around-y --threads 1 \
+  -o "$dir/ball_1.ply" 2>/dev/null || fail "synth --mesh --threads 1"
+cmp -s "$dir/ball.ply" "$dir/ball_1.ply" || fail "synth --mesh: 1 and 2 threads differ"
+"$proctex" synth "$bricks" --mesh "$examples/meshes/bunny_res4.ply" --vertices 3000 --levels 3 -o "$dir/bunny.ply" \
+  2>"$dir/stderr" || fail "synth on the scanned bunny: $(cat "$dir/stderr")"
+
 # The points' colours reach the renderer and a UV atlas through three surface fields.
 colour_fields=(--field "$dir/ball.ply:red" --field "$dir/ball.ply:green" --field "$dir/ball.ply:blue")
 "$proctex" bake "$examples/textures/surface_colour.ptl" --mesh "$ball" "${colour_fields[@]}" --size 128x64 \

@@ -121,3 +121,45 @@ TEST(SurfaceSynthesis, APlanarProjectionStretchesWhereTheSurfaceMethodDoesNotSlo
 
 }  // namespace
 }  // namespace proctex::synth
+
+namespace proctex::synth {
+namespace {
+
+// The accelerated search against the exhaustive one, on a small sphere: its flattened coherence
+// stays within 15% of the reference's.
+TEST(SurfaceSynthesis, TheAcceleratedSearchStaysCloseToExhaustiveSlow) {
+  const SphereCase s = sphere_setup(3200);
+  const image::Image e = exemplar("granite");
+  SurfaceSynthOptions options;
+  const auto fast = synthesize_on_surface(e, s.hierarchy, s.field, s.sweep, options);
+  options.search = Search::exhaustive;
+  const auto slow = synthesize_on_surface(e, s.hierarchy, s.field, s.sweep, options);
+  const double fast_score = score_on_surface(e, s.hierarchy.levels[0], s.field[0], fast[0].colours).coherence_mean;
+  const double slow_score = score_on_surface(e, s.hierarchy.levels[0], s.field[0], slow[0].colours).coherence_mean;
+  std::printf("accelerated %.3f (%.2f s), exhaustive %.3f (%.2f s)\n", fast_score, fast[0].seconds, slow_score,
+              slow[0].seconds);
+  EXPECT_LT(fast_score, 1.15 * slow_score);
+}
+
+// The field along y has singular points at the sphere's poles; the texture there must not smear:
+// its coherence near the poles stays within 1.5x of the rest's.
+TEST(SurfaceSynthesis, SingularPointsOfTheFieldDoNotSmearTheTextureSlow) {
+  const SphereCase s = sphere_setup(12800);
+  const image::Image e = exemplar("granite");
+  const auto levels = synthesize_on_surface(e, s.hierarchy, s.field, s.sweep, SurfaceSynthOptions{});
+  const surface::CellGraph& cells = s.hierarchy.levels[0];
+  std::vector<char> poles(cells.size()), rest(cells.size());
+  for (std::size_t v = 0; v < cells.size(); ++v) {
+    poles[v] = std::fabs(cells.normals[v][1]) > 0.97f;  // within about 14 degrees of a pole
+    rest[v] = !poles[v];
+  }
+  const SurfaceScore at_poles = score_on_surface(e, cells, s.field[0], levels[0].colours, &poles);
+  const SurfaceScore elsewhere = score_on_surface(e, cells, s.field[0], levels[0].colours, &rest);
+  std::printf("coherence at the poles %.3f (%zu points), elsewhere %.3f\n", at_poles.coherence_mean, at_poles.samples,
+              elsewhere.coherence_mean);
+  EXPECT_GT(at_poles.samples, 50u);
+  EXPECT_LT(at_poles.coherence_mean, 1.5 * elsewhere.coherence_mean);
+}
+
+}  // namespace
+}  // namespace proctex::synth

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/cell_textures.h"
 #include "cli/progress.h"
+#include "cli/texture_loading.h"
 #include "cli/rd_surface.h"
 #include "cli/surface_figures.h"
 #include "proctex/base/error.h"
@@ -104,11 +106,19 @@ void write_stages(const std::string& folder, const mesh::TriangleMesh& loaded, c
 void run_synth_surface(const SurfaceSynthArgs& a) {
   if (std::filesystem::path(a.output).extension() != ".ply")
     throw UserError(a.output + ": on a mesh the output is the coloured points as a PLY file (give -o OUT.ply)");
+  // Every option is checked before the (slower) points are made.
+  if (a.neighbourhood < 3 || a.neighbourhood > 15 || a.neighbourhood % 2 == 0)
+    throw UserError("--neighbourhood " + std::to_string(a.neighbourhood) + ": give an odd size from 3 to 15 on a surface");
+  if (a.passes < 1 || a.passes > 4) throw UserError("--passes " + std::to_string(a.passes) + ": give 1 to 4 on a surface");
+  if (a.similar < 0 || a.similar > 16) throw UserError("--similar " + std::to_string(a.similar) + ": give 0 to 16 on a surface");
+  if (a.levels < 1 || a.levels > 16) throw UserError("--levels " + std::to_string(a.levels) + ": give 1 to 16");
+  if (a.threads < 0) throw UserError("--threads " + std::to_string(a.threads) + ": must be 0 (all) or more");
   if (a.vertices < 64 || a.vertices > (std::size_t{1} << 24))
     throw UserError("--vertices " + std::to_string(a.vertices) + ": give 64 to 16777216");
   const bool keys_file = a.direction.ends_with(".toml");
   if (!keys_file && !a.direction.ends_with(".ptl") && !a.direction.ends_with(".ir")) check_direction_preset(a.direction);
   const std::vector<surface::DirectionKey> keys = keys_file ? read_keys(a.direction) : std::vector<surface::DirectionKey>{};
+  if (a.direction.ends_with(".ptl") || a.direction.ends_with(".ir")) check_direction_output(*load_texture(a.direction));
   const image::Image exemplar = image::read_image(a.exemplar);
   if (exemplar.width < synth::kMinExemplarSide || exemplar.height < synth::kMinExemplarSide)
     throw UserError(a.exemplar + ": the exemplar is " + std::to_string(exemplar.width) + "x" +

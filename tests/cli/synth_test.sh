@@ -129,6 +129,10 @@ synth_error "x.png: on a mesh the output is the coloured points as a PLY file" "
 synth_error "\-\-direction sideways: give along-x|y|z" "$bricks" --mesh "$ball" --direction sideways -o "$dir/out/x.ply"
 synth_error "\-\-vertices 200 over 4 levels leaves 3 points" "$bricks" --mesh "$ball" --vertices 200 -o "$dir/out/x.ply"
 synth_error "missing.obj" "$bricks" --mesh "$dir/missing.obj" -o "$dir/out/x.ply"
+synth_error "marble.ptl: a direction field needs the texture to write" "$bricks" --mesh "$ball" \
+  --direction "$examples/textures/marble.ptl" -o "$dir/out/x.ply"
+synth_error "\-\-neighbourhood 4: give an odd size from 3 to 15 on a surface" "$bricks" --mesh "$ball" \
+  --neighbourhood 4 -o "$dir/out/x.ply"
 synth_error "give \-\-size WxH" "$bricks" -o "$dir/out/x.png"
 
 [ "$failures" -eq 0 ] || exit 1

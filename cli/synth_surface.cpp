@@ -126,6 +126,9 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   const mesh::TriangleMesh loaded = mesh::load_mesh(a.mesh);
   const surface::SurfaceMesh surface = surface::prepare_surface(loaded, a.mesh);
+  if (surface.nonmanifold_edges > 0)
+    std::fprintf(stderr, "proctex: note: %s: %zu non-manifold edges are cut (points do not walk across them); e.g. %s\n",
+                 a.mesh.c_str(), surface.nonmanifold_edges, surface.first_nonmanifold.c_str());
 
   surface::HierarchyOptions hierarchy_options;
   hierarchy_options.finest = a.vertices;

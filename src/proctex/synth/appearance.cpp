@@ -27,8 +27,16 @@ void finish_space(MatchSpace& space, Edges edges, int k, int threads) {
     }
 
   space.k = k;
-  space.similar.resize(n * static_cast<std::size_t>(k));
-  const TreeSearch search(space.matches, 0.97, 8);
+  space.similar = similar_sets(space.matches, w, h, edges, k, threads);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> similar_sets(const VectorSet& matches, int w, int h, Edges edges, int k, int threads) {
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  std::vector<std::uint32_t> similar(n * static_cast<std::size_t>(k));
+  if (k == 0) return similar;
+  const TreeSearch search(matches, 0.97, 8);
   parallel_for_chunks(n, 1024, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
@@ -41,13 +49,12 @@ void finish_space(MatchSpace& space, Edges edges, int k, int threads) {
         }
         return ax < 2 && ay < 2;
       };
-      search.nearest_k(space.matches.row(i), k, too_close, &space.similar[i * static_cast<std::size_t>(k)],
+      search.nearest_k(matches.row(i), k, too_close, &similar[i * static_cast<std::size_t>(k)],
                        static_cast<std::uint32_t>(i));
     }
   });
+  return similar;
 }
-
-}  // namespace
 
 MatchSpace appearance_space(const image::Image& exemplar, int neighbourhood, Edges edges, int k, int threads) {
   MatchSpace space;

@@ -41,6 +41,13 @@ struct MatchSpace {
 // The length of a match vector of side x side taps of tap_dims floats, padded to a multiple of 8.
 inline int padded_match_dims(int side, int tap_dims) { return (side * side * tap_dims + 7) / 8 * 8; }
 
+// For each of the width x height pixels whose match vectors `matches` holds (row-major), its k
+// nearest other pixels by those vectors, excluding pixels closer than 2 in x and y (around the
+// wrap when edges wrap); k entries per pixel, padded with the pixel itself. Parallel, and the
+// same for any thread count.
+std::vector<std::uint32_t> similar_sets(const VectorSet& matches, int width, int height, Edges edges, int k,
+                                        int threads);
+
 // `neighbourhood`: the side of the colour square each appearance vector summarises (odd);
 // `edges`: how squares past the exemplar's edge are read (wrap for a seamless exemplar).
 MatchSpace appearance_space(const image::Image& exemplar, int neighbourhood, Edges edges, int k, int threads);

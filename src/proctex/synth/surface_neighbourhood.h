@@ -36,7 +36,7 @@ struct FlatFrame {
   // The grid's centre and plane: the centre vertex's own unless given (a point of a finer level
   // flattened on a coarser level's mesh is not one of its vertices).
   bool at_point = false;
-  Vec3f point, normal;
+  Vec3f point{}, normal{};
 };
 
 // Reusable per-thread buffers of flatten().

@@ -30,12 +30,25 @@ void add_grid(LevelMesh& m, std::vector<float>& values, const image::Image& imag
     }
 }
 
+// One image painted on a planar grid, as a level mesh with its vertex values.
+struct PaintedPlane {
+  LevelMesh mesh;
+  std::vector<float> values;
+};
+
+PaintedPlane painted_plane(const image::Image& image, float step) {
+  LevelMesh grid;
+  PaintedPlane out;
+  add_grid(grid, out.values, image, step, 0.0f);
+  out.mesh = level_mesh(grid.positions, grid.normals, grid.triangles);
+  return out;
+}
+
 TEST(Flatten, OnAPlaneTheNeighbourhoodIsTheImagesExactly) {
   const image::Image image = test_texture(20, 16, 3, 4);
-  LevelMesh grid;
-  std::vector<float> values;
-  add_grid(grid, values, image, 0.25f, 0.0f);
-  const LevelMesh m = level_mesh(grid.positions, grid.normals, grid.triangles);
+  const PaintedPlane plane = painted_plane(image, 0.25f);
+  const LevelMesh& m = plane.mesh;
+  const std::vector<float>& values = plane.values;
   FlattenScratch scratch;
   const int n = 5;
   std::vector<float> out(n * n * 3), expected(n * n * 3);
@@ -52,10 +65,9 @@ TEST(Flatten, OnAPlaneTheNeighbourhoodIsTheImagesExactly) {
 
 TEST(Flatten, AFieldTurnedAQuarterTurnsTheNeighbourhood) {
   const image::Image image = test_texture(12, 12, 1, 2);
-  LevelMesh grid;
-  std::vector<float> values;
-  add_grid(grid, values, image, 1.0f, 0.0f);
-  const LevelMesh m = level_mesh(grid.positions, grid.normals, grid.triangles);
+  const PaintedPlane plane = painted_plane(image, 1.0f);
+  const LevelMesh& m = plane.mesh;
+  const std::vector<float>& values = plane.values;
   FlattenScratch scratch;
   std::vector<float> out(9);
   std::vector<std::uint8_t> known(9);
@@ -67,10 +79,9 @@ TEST(Flatten, AFieldTurnedAQuarterTurnsTheNeighbourhood) {
 
 TEST(Flatten, OnlyTrianglesWithEveryCornerColouredCount) {
   const image::Image image = test_texture(10, 10, 1, 3);
-  LevelMesh grid;
-  std::vector<float> values;
-  add_grid(grid, values, image, 1.0f, 0.0f);
-  const LevelMesh m = level_mesh(grid.positions, grid.normals, grid.triangles);
+  const PaintedPlane plane = painted_plane(image, 1.0f);
+  const LevelMesh& m = plane.mesh;
+  const std::vector<float>& values = plane.values;
   // Coloured: the rows above the centre (scanline order), as in a causal neighbourhood.
   std::vector<char> coloured(100, 0);
   for (int v = 0; v < 5 * 10; ++v) coloured[static_cast<std::size_t>(v)] = 1;

@@ -10,6 +10,7 @@
 #include "proctex/base/hash.h"
 #include "proctex/base/transform.h"
 #include "proctex/surface/retile.h"
+#include "proctex/synth/appearance.h"
 #include "proctex/synth/exemplar_edges.h"
 #include "proctex/synth/neighbourhood.h"
 #include "proctex/synth/pyramid.h"
@@ -52,21 +53,7 @@ ExemplarLevel exemplar_level(const image::Image& here, const image::Image* coars
       if (coarser) gather(*coarser, x / 2, y / 2, coarse, edges, row + static_cast<std::ptrdiff_t>(e.fine_samples) * c);
     }
   e.k = k;
-  if (k > 0) {
-    e.similar.resize(here.pixel_count() * static_cast<std::size_t>(k));
-    const TreeSearch tree(e.vectors, 0.97, 8);
-    const int w = here.width;
-    for (std::size_t i = 0; i < here.pixel_count(); ++i) {
-      const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
-      tree.nearest_k(e.vectors.row(i), k,
-                     [&](std::uint32_t j) {
-                       return std::abs(static_cast<int>(j % static_cast<std::uint32_t>(w)) - x) < 2 &&
-                              std::abs(static_cast<int>(j / static_cast<std::uint32_t>(w)) - y) < 2;
-                     },
-                     &e.similar[i * static_cast<std::size_t>(k)], static_cast<std::uint32_t>(i));
-    }
-  }
-  (void)threads;
+  e.similar = similar_sets(e.vectors, here.width, here.height, edges, k, threads);
   return e;
 }
 

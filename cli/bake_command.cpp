@@ -103,7 +103,7 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   if (!fields.empty())
     options.fill_fields = [&fields](const texture::SurfaceBatch& points, std::span<float* const> planes) {
       for (std::size_t f = 0; f < fields.size(); ++f)
-        fields[f].cells->sample(fields[f].values, points.count, points.P, points.N, planes[f]);
+        fields[f].sample(points.count, points.P, points.N, planes[f]);
     };
   const auto start = std::chrono::steady_clock::now();
   const texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
@@ -185,7 +185,8 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
       ->needs(mesh);
   cmd->add_option("--field", a.fields,
                   "[INPUT=]CELLS.ply:PROPERTY: with --mesh, a surface field for the texture's `in float "
-                  "INPUT;` (e.g. the cells of proctex rd --mesh on the same mesh)")
+                  "INPUT;` (e.g. the cells of proctex rd --mesh on the same mesh); for `in vec3 INPUT;`, "
+                  "CELLS.ply:a,b,c or CELLS.ply:color (the points of proctex synth --mesh)")
       ->needs(mesh);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
 }

@@ -16,7 +16,8 @@ surface::FieldRequest parse_field(const std::string& text) {
   }
   const auto colon = rest.rfind(':');
   if (colon == std::string::npos || colon + 1 == rest.size() || colon == 0)
-    throw UserError("--field " + text + ": expected CELLS.ply:PROPERTY (e.g. spots.ply:b), or INPUT=CELLS.ply:PROPERTY");
+    throw UserError("--field " + text + ": expected CELLS.ply:PROPERTY (e.g. spots.ply:b), INPUT=CELLS.ply:PROPERTY, or for a vector field "
+                    "INPUT=CELLS.ply:a,b,c or CELLS.ply:color");
   field.path = rest.substr(0, colon);
   field.property = rest.substr(colon + 1);
   if (field.input.empty()) field.input = field.property;

@@ -242,7 +242,8 @@ void add_render_command(CLI::App& app) {
       ->allow_extra_args(false);  // one value per --set: the texture name is not taken as one
   cmd->add_option("--field", a->fields,
                   "[INPUT=]CELLS.ply:PROPERTY: a surface field for the texture's `in float INPUT;` "
-                  "(e.g. the cells of proctex rd --mesh), looked up at each point");
+                  "(e.g. the cells of proctex rd --mesh), looked up at each point; for `in vec3 INPUT;`, "
+                  "CELLS.ply:a,b,c or CELLS.ply:color (the points of proctex synth --mesh)");
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");
   cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");

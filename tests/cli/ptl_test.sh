@@ -61,7 +61,7 @@ grep -q "bad.ptl:4:" "$dir/stderr" || fail "second error not reported: $(cat "$d
 grep -q "bad.ptl:6:" "$dir/stderr" || fail "missing ';' not reported: $(cat "$dir/stderr")"
 grep -q '^ *\^$' "$dir/stderr" || fail "no caret line"
 expect_failure 1 "bad.ptl:3:15" bake "$dir/bad.ptl" --size 8x8 -o "$dir/out/x.png"
-printf 'varying vec3 Q;\nvoid main() { gl_FragColor = vec4(Q, 1.0); }\n' >"$dir/q.ptl"
+printf 'varying mat3 Q;\nvoid main() { gl_FragColor = vec4(Q[0], 1.0); }\n' >"$dir/q.ptl"
 expect_failure 1 "unknown input 'Q'" check "$dir/q.ptl"
 expect_failure 1 "cannot open" check "$dir/missing.ptl"
 

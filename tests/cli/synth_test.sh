@@ -112,12 +112,67 @@ cmp -s "$dir/ball.ply" "$dir/ball_1.ply" || fail "synth --mesh: 1 and 2 threads 
 "$proctex" synth "$bricks" --mesh "$examples/meshes/bunny_res4.ply" --vertices 3000 --levels 3 -o "$dir/bunny.ply" \
   2>"$dir/stderr" || fail "synth on the scanned bunny: $(cat "$dir/stderr")"
 
-# The points' colours reach the renderer and a UV atlas through three surface fields.
-colour_fields=(--field "$dir/ball.ply:red" --field "$dir/ball.ply:green" --field "$dir/ball.ply:blue")
-"$proctex" bake "$examples/textures/surface_colour.ptl" --mesh "$ball" "${colour_fields[@]}" --size 128x64 \
-  -o "$dir/ball_atlas.png" 2>/dev/null || fail "bake the synthesised colours into the ball's atlas"
-"$proctex" render "$examples/textures/surface_colour.ptl" --object "$ball" "${colour_fields[@]}" --size 64x64 \
+# The points' colours reach a UV atlas and the renderer as one vector surface field. Each
+# covered texel of the atlas is Turk's weighted sum of the points' colours at the texel's point
+# on the mesh, worked out here independently (uv triangle, barycentric point, cubic weight over
+# two spacings).
+"$proctex" bake "$examples/textures/surface_colour.ptl" --mesh "$ball" --field "$dir/ball.ply:color" --size 128x64 \
+  --gutter 0 -o "$dir/ball_atlas.npy" 2>/dev/null || fail "bake the synthesised colours into the ball's atlas"
+"$python" - "$ball" "$dir/ball.ply" "$dir/ball_atlas.npy" <<'EOF2' || fail "the baked atlas is not the points' colours"
+import sys
+import numpy as np
+obj, ply, atlas = sys.argv[1:]
+v, vt, faces = [], [], []
+for line in open(obj):
+    w = line.split()
+    if w and w[0] == "v": v.append([float(x) for x in w[1:4]])
+    if w and w[0] == "vt": vt.append([float(x) for x in w[1:3]])
+    if w and w[0] == "f": faces.append([[int(i) - 1 for i in c.split("/")[:2]] for c in w[1:4]])
+v, vt, faces = np.array(v), np.array(vt), np.array(faces)
+data = open(ply, "rb").read()
+end = data.index(b"end_header\n") + len(b"end_header\n")
+header = data[:end].decode().split("\n")
+types = {"float": "<f4", "uchar": "u1", "int": "<i4"}
+elements = []  # (name, count, numpy dtype) in file order
+for l in header:
+    if l.startswith("element"): elements.append((l.split()[1], int(l.split()[2]), []))
+    if l.startswith("property"): elements[-1][2].append((l.split()[2], types[l.split()[1]]))
+offset, tables = end, {}
+for name, count, fields in elements:
+    tables[name] = np.frombuffer(data, np.dtype(fields), count, offset)
+    offset += count * np.dtype(fields).itemsize
+points = tables["vertex"]
+pos = np.stack([points["x"], points["y"], points["z"]], axis=1).astype(np.float64)
+rgb = np.stack([points["red"], points["green"], points["blue"]], axis=1) / 255.0
+spacing = np.sqrt(points["area"].mean())  # as the PLY reader: the square root of the mean cell area
+a = np.load(atlas)
+h, w = a.shape[:2]
+j, i = np.nonzero(a[..., 3] > 0)
+uv = np.stack([(i + 0.5) / w, 1 - (j + 0.5) / h], axis=1)
+t = vt[faces[:, :, 1]]  # triangles' uv corners
+d = (t[:, 1, 1] - t[:, 2, 1]) * (t[:, 0, 0] - t[:, 2, 0]) + (t[:, 2, 0] - t[:, 1, 0]) * (t[:, 0, 1] - t[:, 2, 1])
+keep = np.abs(d) > 1e-12
+t, d, tri = t[keep], d[keep], faces[keep]
+expected = []
+for q in uv:
+    b0 = ((t[:, 1, 1] - t[:, 2, 1]) * (q[0] - t[:, 2, 0]) + (t[:, 2, 0] - t[:, 1, 0]) * (q[1] - t[:, 2, 1])) / d
+    b1 = ((t[:, 2, 1] - t[:, 0, 1]) * (q[0] - t[:, 2, 0]) + (t[:, 0, 0] - t[:, 2, 0]) * (q[1] - t[:, 2, 1])) / d
+    b2 = 1 - b0 - b1
+    k = np.argmax(np.minimum(np.minimum(b0, b1), b2))
+    p = b0[k] * v[tri[k, 0, 0]] + b1[k] * v[tri[k, 1, 0]] + b2[k] * v[tri[k, 2, 0]]
+    r = np.linalg.norm(pos - p, axis=1) / (2 * spacing)
+    weight = np.where(r < 1, 1 - 3 * r**2 + 2 * r**3, 0)
+    expected.append(weight @ rgb / weight.sum())
+error = np.abs(a[j, i, :3] - np.array(expected))
+assert len(uv) > 0.9 * w * h, len(uv)
+assert error.max() < 1e-3, (error.max(), error.mean())
+assert a[j, i, :3].std() > 0.05, "a flat atlas"  # the bricks' texture, not one colour
+EOF2
+"$proctex" render "$examples/textures/surface_colour.ptl" --object "$ball" --field "$dir/ball.ply:color" --size 64x64 \
   -o "$dir/ball.png" 2>/dev/null || fail "render the synthesised colours"
+expect_error 2 "ball.ply:red: the surface field 'color' has 3 components, but 1 property is given" \
+  render "$examples/textures/surface_colour.ptl" --object "$ball" --field "color=$dir/ball.ply:red" --size 8x8 \
+  -o "$dir/out/x.png"
 printf '[[key]]\nposition = [1, 0, 0]\ndirection = [0, 1, 0]\n' >"$dir/keys.toml"
 "$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction "$dir/keys.toml" -o "$dir/keys.ply" \
   2>/dev/null || fail "synth --mesh --direction KEYS.toml"

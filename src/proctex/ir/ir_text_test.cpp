@@ -125,6 +125,9 @@ TEST(IrText, ErrorsNameLineAndColumn) {
   expect_error("L1:\nL1:\n", 2, 1, "defined twice");
   expect_error("field %0 P\n", 1, 10, "'P' is a built-in input");
   expect_error("field %0 2b\n", 1, 10, "bad field name '2b'");
+  expect_error("field %0 color.q\n", 1, 10, "bad field name 'color.q'");
+  expect_error("field %0 color.xy\n", 1, 10, "bad field name 'color.xy'");
+  expect_error("field %0 .x\n", 1, 10, "bad field name '.x'");
   expect_error("field %0 b\nfield %1 b\n", 2, 10, "field 'b' bound twice");
   expect_error("field %0:i b\n", 1, 7, "needs a float register");
   expect_error("field %0\n", 1, 1, "expected: field %REG NAME");

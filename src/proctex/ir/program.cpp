@@ -49,6 +49,11 @@ const InputInfo* find_input(std::string_view name) {
 
 bool valid_field_name(std::string_view name) {
   auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  // A component of a vector field: "color.x" .. "color.w".
+  if (name.size() > 2 && name[name.size() - 2] == '.') {
+    if (std::string_view("xyzw").find(name.back()) == std::string_view::npos) return false;
+    name.remove_suffix(2);
+  }
   if (name.empty() || !letter(name[0]) || find_input(name)) return false;
   for (char c : name)
     if (!letter(c) && !(c >= '0' && c <= '9')) return false;

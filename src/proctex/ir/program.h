@@ -109,14 +109,16 @@ struct InputBinding {
 
 // A surface field: a float input that is not one of known_inputs(), supplied by the caller per
 // lane under its name (vm::ShadingBatch::fields), e.g. a reaction-diffusion chemical stored at
-// a mesh's cells. Always varying; a field the caller does not supply reads 0.
+// a mesh's cells. Always varying; a field the caller does not supply reads 0. A vector field
+// (`in vec3 color;`) is one binding per component, named "color.x", "color.y", "color.z".
 struct FieldBinding {
-  std::string name;  // an identifier, not one of known_inputs()
+  std::string name;  // an identifier, not one of known_inputs(), or IDENT.x|y|z|w
   Reg reg = 0;
 };
 
 // Whether `name` can name a surface field: an identifier ([A-Za-z_][A-Za-z0-9_]*) that is not a
-// built-in input. (The language also refuses the reserved prefix gl_.)
+// built-in input, optionally followed by a component, .x .y .z or .w. (The language also
+// refuses the reserved prefix gl_.)
 bool valid_field_name(std::string_view name);
 
 struct Parameter {

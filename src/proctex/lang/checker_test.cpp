@@ -68,25 +68,31 @@ TEST(Checker, Assignments) {
 }
 
 TEST(Checker, Inputs) {
-  EXPECT_EQ(diagnostics("varying vec3 Q;\nvoid main() { gl_FragColor = vec4(Q, 1.0); }"),
-            Strings{"1:14: unknown input 'Q' of type vec3: a surface field input must be a float; the "
-                    "built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition"});
+  EXPECT_EQ(diagnostics("varying mat3 Q;\nvoid main() { gl_FragColor = vec4(Q[0], 1.0); }"),
+            Strings{"1:14: unknown input 'Q' of type mat3: a surface field input must be a float, vec2, "
+                    "vec3 or vec4; the built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition"});
   EXPECT_EQ(diagnostics("in vec2 P;\nvoid main() { gl_FragColor = vec4(P, 0.0, 1.0); }"),
             Strings{"1:9: input 'P' must be declared as vec3, not vec2"});
   EXPECT_EQ(diagnostics("in vec4 MCposition;\nvoid main() { gl_FragColor = MCposition; }"),
             Strings{"1:9: input 'MCposition' must be declared as vec2 or vec3, not vec4"});
 }
 
-// A float input that is not built in is a surface field, supplied by name at run time.
+// A float or float vector input that is not built in is a surface field, supplied by name at run
+// time.
 TEST(Checker, SurfaceFields) {
   EXPECT_EQ(diagnostics("in float b;\nvarying float a;\nvoid main() { gl_FragColor = vec4(a, b, 0.0, 1.0); }"),
             Strings{});
+  EXPECT_EQ(diagnostics("in vec3 color;\nin vec2 w;\nvoid main() { gl_FragColor = vec4(color * w.x, w.y); }"),
+            Strings{});
   EXPECT_EQ(diagnostics("in int b;\nvoid main() { gl_FragColor = vec4(float(b)); }"),
-            Strings{"1:8: unknown input 'b' of type int: a surface field input must be a float; the "
-                    "built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition"});
+            Strings{"1:8: unknown input 'b' of type int: a surface field input must be a float, vec2, vec3 or "
+                    "vec4; the built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition"});
+  EXPECT_EQ(diagnostics("in ivec3 b;\nvoid main() { gl_FragColor = vec4(float(b.x)); }")[0],
+            "1:10: unknown input 'b' of type ivec3: a surface field input must be a float, vec2, vec3 or "
+            "vec4; the built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition");
   EXPECT_EQ(diagnostics("in float b[2];\nvoid main() { gl_FragColor = vec4(b[0]); }")[0],
-            "1:10: unknown input 'b' of type float[2]: a surface field input must be a float; the "
-            "built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition");
+            "1:10: unknown input 'b' of type float[2]: a surface field input must be a float, vec2, vec3 or "
+            "vec4; the built-in inputs are P, N, uv, Pref, I, time, tile, C, Cd, MCposition");
   EXPECT_EQ(diagnostics("in float gl_b;\nvoid main() { gl_FragColor = vec4(gl_b); }"),
             Strings{"1:10: 'gl_b' cannot name a surface field: names starting with 'gl_' are reserved"});
   EXPECT_EQ(first_error("  b = 1.0;", "in float b;\n"), "3:3: cannot assign to input 'b'");

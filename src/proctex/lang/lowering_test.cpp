@@ -3,6 +3,7 @@
 #include <chrono>
 #include <string>
 
+#include "proctex/ir/assembler.h"
 #include "proctex/ir/printer.h"
 #include "proctex/ir/verify.h"
 #include "proctex/lang/compiler.h"
@@ -118,6 +119,21 @@ TEST(Lowering, SurfaceFields) {
   ASSERT_EQ(p.inputs.size(), 3u);  // P only
   const std::string line = "\nfield %" + std::to_string(p.fields[0].reg) + ":f b\n";
   EXPECT_NE(ir::print(p).find(line), std::string::npos) << ir::print(p);
+}
+
+// A vector field is one binding per component, named like an input's components, and the IR
+// text of it assembles back.
+TEST(Lowering, VectorSurfaceFields) {
+  const ir::Program p = compile_ok("in vec3 color;\nvoid main() { gl_FragColor = vec4(color.zyx, 1.0); }");
+  ASSERT_EQ(p.fields.size(), 3u);
+  EXPECT_EQ(p.fields[0].name, "color.x");
+  EXPECT_EQ(p.fields[1].name, "color.y");
+  EXPECT_EQ(p.fields[2].name, "color.z");
+  const std::string text = ir::print(p);
+  const ir::AssembleOutput again = ir::assemble(text);
+  ASSERT_TRUE(again.program) << text;
+  ASSERT_EQ(again.program->fields.size(), 3u);
+  EXPECT_EQ(again.program->fields[2].name, "color.z");
 }
 
 TEST(Lowering, LoopsAndDiscard) {

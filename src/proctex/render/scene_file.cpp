@@ -488,7 +488,20 @@ class SceneReader {
     return object;
   }
 
-  // INPUT = "CELLS.ply" (the property named INPUT) or "CELLS.ply:PROPERTY".
+  // PROPERTY, or PROPERTY,PROPERTY,... for a vector field.
+  static bool is_property_list(const std::string& text) {
+    std::size_t start = 0;
+    for (;;) {
+      const auto comma = text.find(',', start);
+      if (!is_identifier(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)))
+        return false;
+      if (comma == std::string::npos) return true;
+      start = comma + 1;
+    }
+  }
+
+  // INPUT = "CELLS.ply" (the property named INPUT; `color` for a vector field is the vertex
+  // colour) or "CELLS.ply:PROPERTY" or "CELLS.ply:A,B,C".
   std::vector<FieldSource> read_fields(const toml::table& table, const std::string& prefix) const {
     std::vector<FieldSource> fields;
     for (const auto& [name, value] : table) {
@@ -500,7 +513,7 @@ class SceneReader {
       std::string text = read_string(value, key);
       const auto colon = text.rfind(':');
       field.property = field.input;
-      if (colon != std::string::npos && colon + 1 < text.size() && is_identifier(text.substr(colon + 1))) {
+      if (colon != std::string::npos && colon + 1 < text.size() && is_property_list(text.substr(colon + 1))) {
         field.property = text.substr(colon + 1);
         text = text.substr(0, colon);
       }

@@ -266,9 +266,9 @@ TEST_F(SceneFileFiles, SurfaceFieldsAreReadWithTheirOrigins) {
   std::ofstream(dir_ / "meshes" / "cells.ply") << "ply\n";
   const Scene scene = parse_scene(
       "[[objects]]\nshape = \"sphere\"\ntexture = \"../textures/marble.ptl\"\n[objects.fields]\n"
-      "b = \"../meshes/cells.ply\"\nfur = \"../meshes/cells.ply:a\"\n",
+      "b = \"../meshes/cells.ply\"\nfur = \"../meshes/cells.ply:a\"\nflow = \"../meshes/cells.ply:u,v,w\"\n",
       scene_path());
-  ASSERT_EQ(scene.objects[0].fields.size(), 2u);
+  ASSERT_EQ(scene.objects[0].fields.size(), 3u);
   const FieldSource& b = scene.objects[0].fields[0];
   EXPECT_EQ(b.input, "b");
   EXPECT_EQ(b.property, "b");
@@ -276,6 +276,8 @@ TEST_F(SceneFileFiles, SurfaceFieldsAreReadWithTheirOrigins) {
   EXPECT_EQ(b.origin, scene_path().string() + ":5:5: objects[0].fields.b");
   EXPECT_EQ(scene.objects[0].fields[1].input, "fur");
   EXPECT_EQ(scene.objects[0].fields[1].property, "a");
+  EXPECT_EQ(scene.objects[0].fields[2].input, "flow");  // a vector field's properties, one per component
+  EXPECT_EQ(scene.objects[0].fields[2].property, "u,v,w");
   const std::string path = scene_path().string();
   EXPECT_EQ(error_of([&] {
               parse_scene("[[objects]]\nshape = \"sphere\"\n[objects.fields]\nb = \"x.ply\"\n", scene_path());

@@ -8,7 +8,6 @@ add_library(proctex_surface
   laplacian.cpp
   field.cpp
   field_files.cpp
-  field_files.cpp
   cell_ply.cpp
   pipeline.cpp
   retile.cpp
@@ -28,6 +27,7 @@ if(PROCTEX_BUILD_TESTS)
       laplacian_test.cpp
       scan_test.cpp
       field_test.cpp
+      field_files_test.cpp
       hierarchy_test.cpp
       direction_field_test.cpp
       sweep_test.cpp

@@ -86,6 +86,13 @@ std::size_t type_size(const std::string& t) {
   return 0;
 }
 
+// What a value of an unsigned integer type at its maximum stands for 1 (PLY's 8-bit colours).
+float unsigned_full_scale(const std::string& t) {
+  if (t == "uchar" || t == "uint8") return 255.0f;
+  if (t == "ushort" || t == "uint16") return 65535.0f;
+  return 1.0f;
+}
+
 double decode(const char* p, const std::string& t, Format f) {
   char b[8];
   const std::size_t n = type_size(t);
@@ -191,6 +198,7 @@ PlyVertices read_ply_vertices(const std::filesystem::path& path) {
         value_index[k] = static_cast<int>(out.names.size());
         out.names.push_back(p.name);
         out.values.emplace_back(e.count);
+        out.full_scale.push_back(unsigned_full_scale(p.type));
       }
     }
     if (vertices) {

@@ -33,6 +33,9 @@ struct PlyVertices {
   std::vector<Vec3f> positions, normals;
   std::vector<std::string> names;
   std::vector<std::vector<float>> values;
+  // Per property: 255 for uchar, 65535 for ushort (the value that means 1, as in 8-bit
+  // colours), else 1.
+  std::vector<float> full_scale;
   // The cell spacing: sqrt of the mean `area` when the file has one, else from the mean
   // distance of `edge` pairs, else from the bounding box and the count.
   float spacing = 0.0f;

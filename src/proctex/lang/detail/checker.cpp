@@ -257,14 +257,16 @@ void Checker::global_declaration(VarDecl& decl) {
   }
 }
 
-// An input that is not built in is a surface field, which the caller supplies by name: only a
-// float (a chemical's concentration, a weight), so that every consumer can store and
-// interpolate fields alike. A non-float is most likely a misspelled built-in, hence the list.
+// An input that is not built in is a surface field, which the caller supplies by name: a float
+// (a chemical's concentration, a weight) or a float vector (a colour, a direction), whose
+// components every consumer stores and interpolates alike. Anything else is most likely a
+// misspelled built-in, hence the list.
 void Checker::surface_field(VarSymbol& symbol, const Declarator& d) {
   if (symbol.type.is_error()) return;
-  if (!(symbol.type == Type::scalar(Base::Float))) {
+  const bool floats = symbol.type.base == Base::Float && (symbol.type.is_scalar() || symbol.type.is_vector());
+  if (!floats) {
     error(d.loc, "unknown input '" + d.name + "' of type " + symbol.type.name() +
-                     ": a surface field input must be a float; the built-in inputs are " +
+                     ": a surface field input must be a float, vec2, vec3 or vec4; the built-in inputs are " +
                      known_input_list());
     return;
   }

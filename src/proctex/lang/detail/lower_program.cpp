@@ -48,9 +48,14 @@ ir::Program lower_program(const CheckedProgram& checked, std::string_view source
     switch (symbol.storage) {
       case Storage::Input: {
         if (symbol.field) {
-          const Reg r = lower.fresh(ir::Type::Float, symbol.name);
-          program.fields.push_back(ir::FieldBinding{symbol.name, r});
-          state.regs.push_back(r);
+          // A vector field is one binding per component, "color.x" ... (ir::FieldBinding).
+          const int n = symbol.type.components();
+          for (int c = 0; c < n; ++c) {
+            const std::string name = n == 1 ? symbol.name : symbol.name + "." + "xyzw"[c];
+            const Reg r = lower.fresh(ir::Type::Float, name);
+            program.fields.push_back(ir::FieldBinding{name, r});
+            state.regs.push_back(r);
+          }
           lower.vars_[&symbol] = state;
           break;
         }

@@ -22,7 +22,7 @@ void sample_fields(const PreparedObject& object, std::size_t m, const float* con
   for (std::size_t f = 0; f < object.fields.size(); ++f) {
     const surface::BoundField& field = object.fields[f];
     float* out = planes.data() + f * m;
-    field.cells->sample(field.values, m, P, N, out);
+    field.sample(m, P, N, out);
     table.push_back({field.input, out});
   }
 }

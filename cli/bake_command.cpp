@@ -16,6 +16,7 @@
 #include "cli/point_file.h"
 #include "cli/texture_loading.h"
 #include "proctex/base/error.h"
+#include "proctex/base/srgb.h"
 #include "proctex/image/image_io.h"
 #include "proctex/mesh/mesh_io.h"
 #include "proctex/texture/atlas.h"
@@ -37,10 +38,24 @@ struct BakeArgs {
   int spp = 1;
   bool tileable = false;
   bool reference = false;
+  bool srgb = false;
   int threads = 0;
   float time = 0.0f;
   std::uint64_t max_iterations = 1'000'000;
 };
+
+// The image's colour channels (RGB, or grey) sRGB-encoded for --srgb; alpha stays linear.
+image::Image encoded_for_output(image::Image image, bool srgb) {
+  if (!srgb) return image;
+  const int colours = image.channels >= 3 ? 3 : 1;
+  const auto channels = static_cast<std::size_t>(image.channels);
+  for (std::size_t i = 0; i < image.pixel_count(); ++i)
+    for (int c = 0; c < colours; ++c) {
+      float& v = image.pixels[i * channels + static_cast<std::size_t>(c)];
+      v = encode_srgb(v);
+    }
+  return image;
+}
 
 void print_points(const texture::Texture& texture, const vm::ParameterValues& parameters,
                   const BakeArgs& a) {
@@ -109,7 +124,7 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   const texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  image::write_image(atlas.image, a.output);
+  image::write_image(encoded_for_output(atlas.image, a.srgb), a.output);
   const double texels = static_cast<double>(size.width) * size.height;
   std::fprintf(stderr, "%s: %dx%d atlas of %s (%zu triangles, %.1f%% of texels covered), %d spp, %.3f s, %.1f Mtexels/s\n",
                a.output.c_str(), size.width, size.height, a.mesh.c_str(), mesh.triangles.size(),
@@ -146,7 +161,7 @@ void run_bake(const BakeArgs& a) {
   const image::Image image = texture::bake(*texture, parameters, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  image::write_image(image, a.output);
+  image::write_image(encoded_for_output(image, a.srgb), a.output);
   std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.1f Msamples/s\n", a.output.c_str(),
                size.width, size.height, a.spp * a.spp, seconds,
                static_cast<double>(size.width) * size.height * a.spp * a.spp / seconds * 1e-6);
@@ -188,6 +203,10 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
                   "INPUT;` (e.g. the cells of proctex rd --mesh on the same mesh); for `in vec3 INPUT;`, "
                   "CELLS.ply:a,b,c or CELLS.ply:color (the points of proctex synth --mesh)")
       ->needs(mesh);
+  cmd->add_flag("--srgb", a.srgb,
+                "store the colour sRGB-encoded, as an 8-bit colour map is read (alpha stays linear); "
+                "by default the values are stored as the texture computes them")
+      ->excludes(points);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
 }
 

@@ -113,15 +113,19 @@ cmp -s "$dir/ball.ply" "$dir/ball_1.ply" || fail "synth --mesh: 1 and 2 threads 
   2>"$dir/stderr" || fail "synth on the scanned bunny: $(cat "$dir/stderr")"
 
 # The points' colours reach a UV atlas and the renderer as one vector surface field. Each
-# covered texel of the atlas is Turk's weighted sum of the points' colours at the texel's point
-# on the mesh, worked out here independently (uv triangle, barycentric point, cubic weight over
-# two spacings).
+# covered texel of the atlas is Turk's weighted sum of the points' colours (decoded from sRGB)
+# at the texel's point on the mesh, worked out here independently (uv triangle, barycentric
+# point, cubic weight over two spacings); --srgb stores the same encoded.
 "$proctex" bake "$examples/textures/surface_colour.ptl" --mesh "$ball" --field "$dir/ball.ply:color" --size 128x64 \
   --gutter 0 -o "$dir/ball_atlas.npy" 2>/dev/null || fail "bake the synthesised colours into the ball's atlas"
-"$python" - "$ball" "$dir/ball.ply" "$dir/ball_atlas.npy" <<'EOF2' || fail "the baked atlas is not the points' colours"
+"$proctex" bake "$examples/textures/surface_colour.ptl" --mesh "$ball" --field "$dir/ball.ply:color" --size 128x64 \
+  --gutter 0 --srgb -o "$dir/ball_atlas_srgb.npy" 2>/dev/null || fail "bake --srgb"
+"$python" - "$ball" "$dir/ball.ply" "$dir/ball_atlas.npy" "$dir/ball_atlas_srgb.npy" <<'EOF2' ||
 import sys
 import numpy as np
-obj, ply, atlas = sys.argv[1:]
+obj, ply, atlas, atlas_srgb = sys.argv[1:]
+def decode(x): return np.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055) ** 2.4)
+def encode(x): return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.clip(x, 0, 1) ** (1 / 2.4) - 0.055)
 v, vt, faces = [], [], []
 for line in open(obj):
     w = line.split()
@@ -143,7 +147,7 @@ for name, count, fields in elements:
     offset += count * np.dtype(fields).itemsize
 points = tables["vertex"]
 pos = np.stack([points["x"], points["y"], points["z"]], axis=1).astype(np.float64)
-rgb = np.stack([points["red"], points["green"], points["blue"]], axis=1) / 255.0
+rgb = decode(np.stack([points["red"], points["green"], points["blue"]], axis=1) / 255.0)
 spacing = np.sqrt(points["area"].mean())  # as the PLY reader: the square root of the mean cell area
 a = np.load(atlas)
 h, w = a.shape[:2]
@@ -166,8 +170,11 @@ for q in uv:
 error = np.abs(a[j, i, :3] - np.array(expected))
 assert len(uv) > 0.9 * w * h, len(uv)
 assert error.max() < 1e-3, (error.max(), error.mean())
-assert a[j, i, :3].std() > 0.05, "a flat atlas"  # the bricks' texture, not one colour
+assert a[j, i, :3].std() > 0.02, "a flat atlas"  # the bricks' texture, not one colour
+s = np.load(atlas_srgb)
+assert np.abs(s[..., :3] - encode(a[..., :3])).max() < 1e-5 and (s[..., 3] == a[..., 3]).all()
 EOF2
+  fail "the baked atlas is not the points' colours"
 "$proctex" render "$examples/textures/surface_colour.ptl" --object "$ball" --field "$dir/ball.ply:color" --size 64x64 \
   -o "$dir/ball.png" 2>/dev/null || fail "render the synthesised colours"
 expect_error 2 "ball.ply:red: the surface field 'color' has 3 components, but 1 property is given" \

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "proctex/base/srgb.h"
+
 namespace proctex::render {
 namespace {
 
@@ -163,16 +165,6 @@ void Film::resolve(int x0, int y0, int x1, int y1, FilmImages& out) const {
     }
   }
 }
-
-namespace {
-
-// sRGB's encoding curve (IEC 61966-2-1) of a value clamped to [0, 1].
-float encode_srgb(float v) {
-  const float x = std::clamp(v, 0.0f, 1.0f);
-  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-}
-
-}  // namespace
 
 image::Image to_display(const image::Image& linear, const Settings& settings) {
   image::Image out = linear;  // the one copy: everything else is done in place

@@ -1,19 +1,24 @@
 #include "proctex/surface/field_files.h"
 
 #include <algorithm>
+#include <cstring>
 #include <map>
 
 #include "proctex/base/error.h"
+#include "proctex/base/srgb.h"
 #include "proctex/surface/cell_ply.h"
 
 namespace proctex::surface {
 
 namespace {
 
-// A file's cells and, per property, the value that stands for 1 (PlyVertices::full_scale).
+// The vertex colour's channels, as the colour shorthand reads them.
+constexpr const char* kColourChannels[] = {"red", "green", "blue", "alpha"};
+// The suffix of the linear copy of a stored colour channel (not a name a PLY property can have).
+constexpr const char* kLinear = "@linear";
+
 struct LoadedFile {
   std::shared_ptr<const CellSamples> cells;
-  std::vector<float> full_scale;
 };
 
 // The declared field an input binding belongs to: "color" for "color.x", else the name itself.
@@ -54,8 +59,20 @@ LoadedFile load_file(const FieldRequest& r, float scale, Vec3f offset) {
     throw UserError(describe(r) + ": " + e.what());
   }
   for (Vec3f& p : ply.positions) p = p * scale + offset;
+  // Integer colour channels hold sRGB-encoded values (as MeshLab and Blender show them): each
+  // gets a copy in linear light, 0..1, which is what a texture computes with and what is summed
+  // between the cells. Alpha is not encoded.
+  for (const char* channel : kColourChannels) {
+    const int k = ply.find(channel);
+    if (k < 0) continue;
+    const float full = ply.full_scale[static_cast<std::size_t>(k)];
+    std::vector<float> linear = ply.values[static_cast<std::size_t>(k)];
+    const bool encoded = full > 1.0f && std::string(channel) != "alpha";
+    for (float& v : linear) v = encoded ? decode_srgb(v / full) : v / full;
+    ply.names.push_back(std::string(channel) + kLinear);
+    ply.values.push_back(std::move(linear));
+  }
   LoadedFile file;
-  file.full_scale = std::move(ply.full_scale);
   file.cells = std::make_shared<CellSamples>(std::move(ply.positions), std::move(ply.normals), std::move(ply.names),
                                              std::move(ply.values), ply.spacing * scale);
   return file;
@@ -65,8 +82,6 @@ LoadedFile load_file(const FieldRequest& r, float scale, Vec3f offset) {
 
 void BoundField::sample(std::size_t count, const float* const p[3], const float* const n[3], float* out) const {
   cells->sample(values, count, p, n, out);
-  if (scale != 1.0f)
-    for (std::size_t i = 0; i < count; ++i) out[i] *= scale;
 }
 
 std::string describe(const FieldRequest& r) {
@@ -91,7 +106,10 @@ std::vector<BoundField> load_fields(const std::vector<FieldRequest>& requests, c
     std::vector<std::string> properties = split_commas(r.property);
     // The PLY vertex colour, for a vector field.
     const bool colour = bindings.size() > 1 && (r.property == "color" || r.property == "rgb");
-    if (colour) properties.assign({"red", "green", "blue", "alpha"}), properties.resize(bindings.size());
+    if (colour) {
+      properties.assign(std::begin(kColourChannels), std::begin(kColourChannels) + std::min<std::size_t>(bindings.size(), 4));
+      for (std::string& p : properties) p += kLinear;
+    }
     if (properties.size() != bindings.size())
       throw UserError(describe(r) + ": the surface field '" + r.input + "' has " + std::to_string(bindings.size()) +
                       " component" + (bindings.size() == 1 ? "" : "s") + ", but " + std::to_string(properties.size()) +
@@ -101,12 +119,14 @@ std::vector<BoundField> load_fields(const std::vector<FieldRequest>& requests, c
       const int values = file.cells->find(properties[c]);
       if (values < 0) {
         std::string names;
-        for (const std::string& n : file.cells->names()) names += (names.empty() ? "" : ", ") + n;
-        throw UserError(describe(r) + ": " + r.path + " has no vertex property '" + properties[c] + "' (it has " +
+        for (const std::string& n : file.cells->names())
+          if (!n.ends_with(kLinear)) names += (names.empty() ? "" : ", ") + n;
+        const std::string wanted = colour ? properties[c].substr(0, properties[c].size() - std::strlen(kLinear))
+                                          : properties[c];
+        throw UserError(describe(r) + ": " + r.path + " has no vertex property '" + wanted + "' (it has " +
                         (names.empty() ? "none" : names) + ")");
       }
-      const float unit = colour ? file.full_scale[static_cast<std::size_t>(values)] : 1.0f;
-      out.push_back({bindings[c], file.cells, values, 1.0f / unit});
+      out.push_back({bindings[c], file.cells, values});
     }
   }
   return out;

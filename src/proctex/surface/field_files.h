@@ -13,8 +13,10 @@ namespace proctex::surface {
 
 // The texture's field input `input` takes vertex property `property` of the PLY file `path`.
 // For a vector input (`in vec3 color;`, bound as color.x, color.y, color.z), `property` lists
-// one property per component, "a,b,c", or is `color` (or `rgb`): the PLY vertex colour, red,
-// green, blue (and alpha for a vec4), scaled to 0..1 when stored as 8- or 16-bit integers.
+// one property per component, "a,b,c" (their values as stored), or is `color` (or `rgb`): the
+// PLY vertex colour, red, green, blue (and alpha for a vec4) in linear light, 0..1. Colours
+// stored as 8- or 16-bit integers are sRGB-encoded (as MeshLab and Blender show them) and are
+// decoded at each cell, before the cells are summed; float ones are taken as linear.
 struct FieldRequest {
   std::string input;
   std::string path;
@@ -28,7 +30,6 @@ struct BoundField {
   std::string input;  // the binding's name: "b", or "color.x"
   std::shared_ptr<const CellSamples> cells;
   int values = 0;
-  float scale = 1.0f;  // each value is multiplied by it (8-bit colours to 0..1)
 
   // The field at each point (p[c][i], n[c][i]; n may be null), as CellSamples::sample.
   void sample(std::size_t count, const float* const p[3], const float* const n[3], float* out) const;

@@ -50,7 +50,8 @@ class FieldFiles : public ::testing::Test {
   std::filesystem::path path_;
 };
 
-TEST_F(FieldFiles, TheVertexColourFillsAVectorFieldScaledToOne) {
+// 8-bit colours are sRGB-encoded: 51 / 255 = 0.2 is (0.2 + 0.055)^2.4 / 1.055^2.4 in linear light.
+TEST_F(FieldFiles, TheVertexColourFillsAVectorFieldInLinearLight) {
   const std::vector<std::string> inputs{"color.x", "color.y", "color.z"};
   const auto fields = load_fields({request("color", "color")}, inputs);
   ASSERT_EQ(fields.size(), 3u);
@@ -59,7 +60,7 @@ TEST_F(FieldFiles, TheVertexColourFillsAVectorFieldScaledToOne) {
   const std::vector<float> v = at_middle(fields);
   EXPECT_FLOAT_EQ(v[0], 1.0f);
   EXPECT_FLOAT_EQ(v[1], 0.0f);
-  EXPECT_FLOAT_EQ(v[2], 0.2f);
+  EXPECT_NEAR(v[2], 0.0331048f, 1e-6f);
   EXPECT_EQ(missing_field(fields, inputs), "");
 }
 

@@ -20,7 +20,7 @@ target_link_libraries(proctex_synth PUBLIC proctex::surface proctex::image proct
 
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME synth_test HAS_SLOW
-    SOURCES search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp surface_neighbourhood_test.cpp surface_synthesis_test.cpp
+    SOURCES pyramid_test.cpp search_test.cpp score_test.cpp synthesis_test.cpp quality_test.cpp surface_neighbourhood_test.cpp surface_synthesis_test.cpp
     LIBS proctex::synth)
   target_compile_definitions(synth_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

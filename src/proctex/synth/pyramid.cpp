@@ -32,6 +32,23 @@ image::Image downsample(const image::Image& image, Edges edges) {
   return out;
 }
 
+image::Image soften(const image::Image& image, Edges edges) {
+  const int w = image.width, h = image.height, c = image.channels;
+  constexpr float kSide = 1.0f / 6.0f, kMiddle = 4.0f / 6.0f;
+  image::Image rows(w, h, c), out(w, h, c);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < c; ++k)
+        rows.at(x, y, k) = kMiddle * image.at(x, y, k) +
+                           kSide * (image.at(edge_index(x - 1, w, edges), y, k) + image.at(edge_index(x + 1, w, edges), y, k));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < c; ++k)
+        out.at(x, y, k) = kMiddle * rows.at(x, y, k) +
+                          kSide * (rows.at(x, edge_index(y - 1, h, edges), k) + rows.at(x, edge_index(y + 1, h, edges), k));
+  return out;
+}
+
 std::vector<image::Image> gaussian_pyramid(const image::Image& image, int levels, Edges edges) {
   std::vector<image::Image> pyramid{image};
   while (static_cast<int>(pyramid.size()) < levels && pyramid.back().width > 1 && pyramid.back().height > 1)

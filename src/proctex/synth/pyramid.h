@@ -14,6 +14,12 @@ enum class Edges { wrap, mirror };
 // The image one level coarser: ceil(w / 2) x ceil(h / 2).
 image::Image downsample(const image::Image& image, Edges edges);
 
+// The image blurred by the 3-tap filter [1 4 1] / 6 in x and in y (same size): what a value
+// interpolated between irregular points about one pixel apart looks like next to the pixels
+// themselves (the cubic B-spline at the integers, the mean blur of linear interpolation). The
+// surface method matches its flattened neighbourhoods against the exemplar softened so.
+image::Image soften(const image::Image& image, Edges edges);
+
 // Levels 0 (the image) to levels - 1; stops early once a level is 1 pixel in either direction.
 std::vector<image::Image> gaussian_pyramid(const image::Image& image, int levels, Edges edges);
 

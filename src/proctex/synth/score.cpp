@@ -188,13 +188,6 @@ std::vector<double> colour_histogram(const image::Image& image) {
   return histogram;
 }
 
-double histogram_distance(const image::Image& a, const image::Image& b) {
-  const std::vector<double> ha = colour_histogram(a), hb = colour_histogram(b);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < ha.size(); ++i) sum += std::abs(ha[i] - hb[i]);
-  return 0.5 * sum;
-}
-
 // The output's centres whose squares cross its wrap, every k-th in scanline order.
 std::vector<Centre> seam_centres(const image::Image& output, int radius, std::size_t max_samples) {
   const auto on_band = [&](int x, int y) {
@@ -339,6 +332,13 @@ Score score_synthesis(const image::Image& exemplar, const image::Image& output, 
   }
   if (options.coords) score.islands = islands(*options.coords, exemplar.width, exemplar.height, options.tileable);
   return score;
+}
+
+double histogram_distance(const image::Image& a, const image::Image& b) {
+  const std::vector<double> ha = colour_histogram(a), hb = colour_histogram(b);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < ha.size(); ++i) sum += std::abs(ha[i] - hb[i]);
+  return 0.5 * sum;
 }
 
 }  // namespace proctex::synth

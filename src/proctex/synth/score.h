@@ -109,4 +109,7 @@ class ScoreInputError : public UserError {
 // Throws ScoreInputError for a bad input and UserError for an even or too small neighbourhood.
 Score score_synthesis(const image::Image& exemplar, const image::Image& output, const ScoreOptions& options);
 
+// histogram_distance above, of any two images (of the same channel count; any sizes).
+double histogram_distance(const image::Image& a, const image::Image& b);
+
 }  // namespace proctex::synth

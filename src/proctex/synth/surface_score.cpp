@@ -58,6 +58,11 @@ SurfaceScore score_on_surface(const image::Image& exemplar, const surface::CellG
   for (double d : distance)
     if (d >= 0.0) sum += d, ++score.samples;
   score.coherence_mean = score.samples ? sum / static_cast<double>(score.samples) / normaliser : 0.0;
+  image::Image measured(static_cast<int>(std::max<std::size_t>(points.size(), 1)), 1, c);
+  for (std::size_t s = 0; s < points.size(); ++s)
+    std::copy_n(colours.data() + static_cast<std::size_t>(points[s]) * static_cast<std::size_t>(c), c,
+                measured.pixels.data() + s * static_cast<std::size_t>(c));
+  score.histogram_distance = points.empty() ? 0.0 : histogram_distance(exemplar, measured);
   return score;
 }
 

@@ -14,6 +14,10 @@ namespace proctex::synth {
 struct SurfaceScore {
   double coherence_mean = 0.0;
   std::size_t samples = 0;  // points measured
+  // The image score's histogram_distance (score.h) between the exemplar's pixels and the
+  // points' colours (those in `include`): whether the texture's colours come in the exemplar's
+  // proportions (a brick wall's thin mortar, which a smooth patchwork lacks).
+  double histogram_distance = 0.0;
 };
 
 // colours: exemplar channels per point of `cells`; field: a unit tangent per point. At most

@@ -23,7 +23,10 @@ namespace {
 constexpr int kCoarseSide = 3;
 
 // The exemplar at one pyramid level, as the surface matches it: per pixel the n x n square and
-// the 3x3 square around its parent one level coarser (when there is one).
+// the 3x3 square around its parent one level coarser (when there is one), both softened
+// (pyramid.h's soften): a flattened sample is interpolated between points, and against the
+// crisp pixels such smoothed queries would match smooth regions best and lose thin features
+// (a brick wall's mortar joints). The colours a point takes stay the crisp pixels'.
 struct ExemplarLevel {
   const image::Image* image = nullptr;
   bool has_coarser = false;
@@ -46,11 +49,13 @@ ExemplarLevel exemplar_level(const image::Image& here, const image::Image* coars
   e.vectors.dims = (e.fine_samples + e.coarse_samples) * c;
   e.vectors.data.resize(here.pixel_count() * static_cast<std::size_t>(e.vectors.dims));
   const std::vector<Offset> fine = square_offsets(n), coarse = square_offsets(kCoarseSide);
+  const image::Image soft = soften(here, edges);
+  const image::Image soft_coarser = coarser ? soften(*coarser, edges) : image::Image{};
   for (int y = 0; y < here.height; ++y)
     for (int x = 0; x < here.width; ++x) {
       float* row = e.vectors.row(static_cast<std::size_t>(y) * static_cast<std::size_t>(here.width) + static_cast<std::size_t>(x));
-      gather(here, x, y, fine, edges, row);
-      if (coarser) gather(*coarser, x / 2, y / 2, coarse, edges, row + static_cast<std::ptrdiff_t>(e.fine_samples) * c);
+      gather(soft, x, y, fine, edges, row);
+      if (coarser) gather(soft_coarser, x / 2, y / 2, coarse, edges, row + static_cast<std::ptrdiff_t>(e.fine_samples) * c);
     }
   e.k = k;
   e.similar = similar_sets(e.vectors, here.width, here.height, edges, k, threads);

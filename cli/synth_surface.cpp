@@ -162,6 +162,7 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   const std::vector<image::Image> pyramid =
       synth::gaussian_pyramid(exemplar, hierarchy.level_count(), synth::exemplar_edges(exemplar));
   std::string scores;
+  double histogram = 0.0;  // the finest level's
   for (int l = hierarchy.level_count() - 1; l >= 0; --l) {
     const std::size_t li = static_cast<std::size_t>(l);
     char text[32] = " -";
@@ -170,6 +171,7 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
         const synth::SurfaceScore s =
             synth::score_on_surface(pyramid[li], hierarchy.levels[li], field[li], levels[li].colours, nullptr, 4096, a.threads);
         if (s.samples > 0) std::snprintf(text, sizeof text, " %.3f", s.coherence_mean);
+        if (l == 0) histogram = s.histogram_distance;
       }
     } catch (const UserError&) {
     }
@@ -178,8 +180,10 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   std::fprintf(stderr, "%s: %zu points on %s in %d levels (points and cells %.2f s; levels", a.output.c_str(), finest.size(),
                a.mesh.c_str(), hierarchy.level_count(), points_seconds);
   for (int l = hierarchy.level_count() - 1; l >= 0; --l) std::fprintf(stderr, " %.2f", levels[static_cast<std::size_t>(l)].seconds);
-  std::fprintf(stderr, " s, coarse to fine); coherence on flattened neighbourhoods, per level%s; %.2f s in all\n",
-               scores.c_str(), seconds);
+  std::fprintf(stderr,
+               " s, coarse to fine); coherence on flattened neighbourhoods, per level%s; colour histogram distance %.3f; "
+               "%.2f s in all\n",
+               scores.c_str(), histogram, seconds);
 }
 
 }  // namespace proctex::cli

@@ -88,7 +88,7 @@ synth_error "\-\-jitter 3: give 0 to 1" "$bricks" --size 64x64 --jitter 3 -o "$d
 ball=$examples/meshes/ball.obj
 "$proctex" synth "$bricks" --mesh "$ball" --vertices 2000 --levels 3 --direction around-y --threads 2 -o "$dir/ball.ply" \
   2>"$dir/stderr" || fail "synth --mesh: $(cat "$dir/stderr")"
-grep -q "ball.ply: 2000 points on .*ball.obj in 3 levels .*coherence on flattened neighbourhoods, per level [-0-9. ]*; .* s in all" "$dir/stderr" ||
+grep -q "ball.ply: 2000 points on .*ball.obj in 3 levels .*coherence on flattened neighbourhoods, per level [-0-9. ]*; colour histogram distance [0-9.]*; .* s in all" "$dir/stderr" ||
   fail "synth --mesh closing line: $(cat "$dir/stderr")"
 "$python" - "$dir/ball.ply" <<'EOF2' || fail "the coloured points PLY"
 import sys

@@ -148,6 +148,24 @@ TEST(SurfaceSynthesis, TheAcceleratedSearchStaysCloseToExhaustiveSlow) {
   EXPECT_LT(fast_score, 1.15 * slow_score);
 }
 
+// A second pass per level sees full neighbourhoods (the whole level is coloured by then): it
+// changes the texture, keeps every colour an exemplar pixel's, and scores no worse.
+TEST(SurfaceSynthesis, ASecondPassWithFullNeighbourhoodsScoresNoWorseSlow) {
+  const SphereCase s = sphere_setup(3200);
+  const image::Image e = exemplar("granite");
+  SurfaceSynthOptions options;
+  const auto one = synthesize_on_surface(e, s.hierarchy, s.field, s.sweep, options);
+  options.passes = 2;
+  const auto two = synthesize_on_surface(e, s.hierarchy, s.field, s.sweep, options);
+  EXPECT_NE(one[0].colours, two[0].colours);
+  for (std::size_t v = 0; v < two[0].coords.size(); ++v)
+    ASSERT_EQ(two[0].colours[v], e.at(two[0].coords[v].x, two[0].coords[v].y, 0));
+  const double one_score = score_on_surface(e, s.hierarchy.levels[0], s.field[0], one[0].colours).coherence_mean;
+  const double two_score = score_on_surface(e, s.hierarchy.levels[0], s.field[0], two[0].colours).coherence_mean;
+  std::printf("one pass %.3f, two passes %.3f\n", one_score, two_score);
+  EXPECT_LT(two_score, 1.02 * one_score);
+}
+
 // The field along y has singular points at the sphere's poles; the texture there must not smear:
 // its coherence near the poles stays within 1.5x of the rest's.
 TEST(SurfaceSynthesis, SingularPointsOfTheFieldDoNotSmearTheTextureSlow) {

@@ -8,7 +8,7 @@
 
 #include <cstddef>
 
-#include "proctex/noise/detail/basis_params.h"
+#include "proctex/noise/detail/lattice_avx512.h"
 
 // GCC 12 reports its own intrinsics' undefined-register idiom as maybe-uninitialized.
 #pragma GCC diagnostic push
@@ -16,98 +16,6 @@
 
 namespace proctex::noise::detail {
 inline namespace PROCTEX_ISA_NAMESPACE {
-
-struct PermBytes {
-  __m512i t0, t1, t2, t3;
-  explicit PermBytes(const Lattice& l)
-      : t0(_mm512_load_si512(l.perm_bytes)), t1(_mm512_load_si512(l.perm_bytes + 64)),
-        t2(_mm512_load_si512(l.perm_bytes + 128)), t3(_mm512_load_si512(l.perm_bytes + 192)) {}
-  // perm[i] for 64 byte indices: bits 0-6 pick within a 128-byte half, bit 7 picks the half.
-  __m512i operator()(__m512i i) const {
-    const __m512i lo = _mm512_permutex2var_epi8(t0, i, t1);
-    const __m512i hi = _mm512_permutex2var_epi8(t2, i, t3);
-    return _mm512_mask_blend_epi8(_mm512_movepi8_mask(i), lo, hi);
-  }
-};
-
-// split_axis() for 16 lanes: the fraction, and the cell as dwords whose low byte is the cell
-// modulo 256. Truncating floor(x) to int32 keeps the low byte exact: below 2^31 the conversion
-// is exact and two's complement low bytes are residues mod 256; from 2^31 on floats are
-// multiples of 256 (residue 0) and the conversion's 0x80000000 has low byte 0 too.
-PROCTEX_KERNEL void split16(__m512 x, __m512& fraction, __m512i& cell) {
-  const __m512 fl = _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-  cell = _mm512_cvttps_epi32(fl);
-  fraction = _mm512_sub_ps(x, fl);
-}
-
-// Packs the low bytes of four 16-lane dword vectors into one 64-lane byte vector.
-PROCTEX_KERNEL __m512i pack_bytes(const __m512i (&c)[4]) {
-  __m512i r = _mm512_zextsi128_si512(_mm512_cvtepi32_epi8(c[0]));
-  r = _mm512_inserti32x4(r, _mm512_cvtepi32_epi8(c[1]), 1);
-  r = _mm512_inserti32x4(r, _mm512_cvtepi32_epi8(c[2]), 2);
-  return _mm512_inserti32x4(r, _mm512_cvtepi32_epi8(c[3]), 3);
-}
-
-// fade_quintic: t * t * t * (t * (t * 6 - 15) + 10), in the same order.
-PROCTEX_KERNEL __m512 fade16(__m512 t) {
-  const __m512 inner = _mm512_add_ps(
-      _mm512_mul_ps(t, _mm512_sub_ps(_mm512_mul_ps(t, _mm512_set1_ps(6.0f)), _mm512_set1_ps(15.0f))),
-      _mm512_set1_ps(10.0f));
-  return _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(t, t), t), inner);
-}
-
-// fade_quintic_derivative: 30 t t (t (t - 2) + 1), in the same order.
-PROCTEX_KERNEL __m512 dfade16(__m512 t) {
-  const __m512 inner = _mm512_add_ps(_mm512_mul_ps(t, _mm512_sub_ps(t, _mm512_set1_ps(2.0f))),
-                                     _mm512_set1_ps(1.0f));
-  return _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(30.0f), t), t), inner);
-}
-
-PROCTEX_KERNEL __m512 lerp16(__m512 t, __m512 a, __m512 b) {
-  return _mm512_add_ps(a, _mm512_mul_ps(t, _mm512_sub_ps(b, a)));
-}
-
-// corner_gradient_3d for 16 lanes with hashes h (dwords): the same selections (h & 15 < 8: u is
-// x; < 4: v is y; 12 or 14: v is x), the same exact sign flips and one addition; with Grad, the
-// corner's gradient vector g as the reference builds it from +-1 and 0.
-template <bool Grad>
-PROCTEX_KERNEL __m512 grad16(__m512i h, __m512 x, __m512 y, __m512 z, __m512* g) {
-  const __mmask16 u_is_x = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(8));
-  const __mmask16 v_is_y = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(12));
-  const __mmask16 v_is_x =
-      _mm512_cmpeq_epi32_mask(_mm512_and_si512(h, _mm512_set1_epi32(13)), _mm512_set1_epi32(12));
-  const __mmask16 neg_u = _mm512_test_epi32_mask(h, _mm512_set1_epi32(1));
-  const __mmask16 neg_v = _mm512_test_epi32_mask(h, _mm512_set1_epi32(2));
-  const __m512 u = _mm512_mask_blend_ps(u_is_x, y, x);
-  const __m512 v = _mm512_mask_blend_ps(v_is_y, _mm512_mask_blend_ps(v_is_x, z, x), y);
-  const __m512 sign = _mm512_set1_ps(-0.0f);
-  const __m512 su = _mm512_mask_xor_ps(u, neg_u, u, sign);
-  const __m512 sv = _mm512_mask_xor_ps(v, neg_v, v, sign);
-  if constexpr (Grad) {
-    const __m512 one = _mm512_set1_ps(1.0f), minus = _mm512_set1_ps(-1.0f);
-    const __m512 gu = _mm512_mask_blend_ps(neg_u, one, minus);
-    const __m512 gv = _mm512_mask_blend_ps(neg_v, one, minus);
-    g[0] = _mm512_add_ps(_mm512_maskz_mov_ps(u_is_x, gu), _mm512_maskz_mov_ps(v_is_x, gv));
-    g[1] = _mm512_add_ps(_mm512_maskz_mov_ps(static_cast<__mmask16>(~u_is_x), gu),
-                         _mm512_maskz_mov_ps(v_is_y, gv));
-    g[2] = _mm512_maskz_mov_ps(static_cast<__mmask16>(~(v_is_y | v_is_x)), gv);
-  }
-  return _mm512_add_ps(su, sv);
-}
-
-// One lerp step of reduce_corners<3, true> along axis A for the pair (lo, hi): the gradients
-// are lerped and, along A, gain the fade's derivative times the difference.
-template <int A>
-PROCTEX_KERNEL void lerp_with_gradient(__m512 s, __m512 ds, __m512& value, __m512 (&g)[3],
-                                       __m512 hi, const __m512 (&ghi)[3]) {
-  const __m512 lo = value;
-#pragma GCC unroll 3
-  for (int b = 0; b < 3; ++b) {
-    const __m512 l = lerp16(s, g[b], ghi[b]);
-    g[b] = b == A ? _mm512_add_ps(l, _mm512_mul_ps(ds, _mm512_sub_ps(hi, lo))) : l;
-  }
-  value = lerp16(s, lo, hi);
-}
 
 // The float half for lanes 16G .. 16G+15 of a 64-point batch, from the corner hashes H.
 template <int G, bool Grad>
@@ -121,7 +29,7 @@ PROCTEX_KERNEL void gradient3_group(const __m512 (&f)[3][4], const __m512i (&H)[
   __m512 cg[8][3];
 #pragma GCC unroll 8
   for (int k = 0; k < 8; ++k) {
-    const __m512i h = _mm512_cvtepu8_epi32(_mm512_extracti32x4_epi32(H[k], G));
+    const __m512i h = group_hash<G>(H[k]);
     v[k] = grad16<Grad>(h, (k & 1) ? gx : fx, (k & 2) ? gy : fy, (k & 4) ? gz : fz, cg[k]);
   }
   const __m512 sx = fade16(fx), sy = fade16(fy), sz = fade16(fz);

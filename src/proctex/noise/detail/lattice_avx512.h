@@ -1,0 +1,122 @@
+#pragma once
+// Building blocks of the AVX-512 lattice kernels (gradient2_avx512.h, gradient3_avx512.h,
+// simplex3_avx512.h): Perlin's permutation as byte permutes, the cell split, and the float
+// steps of lattice_math.h and corner_gradients.h, each in the same operation order as the
+// scalar code so that the kernels give the same bits. Requires AVX512-VBMI.
+#include <immintrin.h>
+
+#include "proctex/noise/detail/basis_params.h"
+
+// GCC 12 reports its own intrinsics' undefined-register idiom as maybe-uninitialized.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
+
+struct PermBytes {
+  __m512i t0, t1, t2, t3;
+  explicit PermBytes(const Lattice& l)
+      : t0(_mm512_load_si512(l.perm_bytes)), t1(_mm512_load_si512(l.perm_bytes + 64)),
+        t2(_mm512_load_si512(l.perm_bytes + 128)), t3(_mm512_load_si512(l.perm_bytes + 192)) {}
+  // perm[i] for 64 byte indices: bits 0-6 pick within a 128-byte half, bit 7 picks the half.
+  __m512i operator()(__m512i i) const {
+    const __m512i lo = _mm512_permutex2var_epi8(t0, i, t1);
+    const __m512i hi = _mm512_permutex2var_epi8(t2, i, t3);
+    return _mm512_mask_blend_epi8(_mm512_movepi8_mask(i), lo, hi);
+  }
+};
+
+// split_axis() for 16 lanes: the fraction, and the cell as dwords whose low byte is the cell
+// modulo 256. Truncating floor(x) to int32 keeps the low byte exact: below 2^31 the conversion
+// is exact and two's complement low bytes are residues mod 256; from 2^31 on floats are
+// multiples of 256 (residue 0) and the conversion's 0x80000000 has low byte 0 too.
+PROCTEX_KERNEL void split16(__m512 x, __m512& fraction, __m512i& cell) {
+  const __m512 fl = _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  cell = _mm512_cvttps_epi32(fl);
+  fraction = _mm512_sub_ps(x, fl);
+}
+
+// Packs the low bytes of four 16-lane dword vectors (lanes 16g + i, g = 0..3) into one
+// 64-lane byte vector, interleaved: lane 16g + i goes to byte 4i + g. The byte-wise hashing does
+// not care about the order, and lane group g's hashes come back as dwords with group_hash<g>, a
+// shift, instead of an extract and a widening per corner.
+PROCTEX_KERNEL __m512i pack_bytes(const __m512i (&c)[4]) {
+  __m512i r = _mm512_mask_blend_epi8(0x2222222222222222ull, c[0], _mm512_slli_epi32(c[1], 8));
+  r = _mm512_mask_blend_epi8(0x4444444444444444ull, r, _mm512_slli_epi32(c[2], 16));
+  return _mm512_mask_blend_epi8(0x8888888888888888ull, r, _mm512_slli_epi32(c[3], 24));
+}
+
+// The hashes of lane group G (lanes 16G .. 16G+15) from a pack_bytes-ordered byte vector, one
+// per dword in its low byte; the bytes above are other groups' (the kernels read low bits only).
+template <int G>
+PROCTEX_KERNEL __m512i group_hash(__m512i h) {
+  if constexpr (G == 0) return h;
+  return _mm512_srli_epi32(h, 8 * G);
+}
+
+// fade_quintic: t * t * t * (t * (t * 6 - 15) + 10), in the same order.
+PROCTEX_KERNEL __m512 fade16(__m512 t) {
+  const __m512 inner = _mm512_add_ps(
+      _mm512_mul_ps(t, _mm512_sub_ps(_mm512_mul_ps(t, _mm512_set1_ps(6.0f)), _mm512_set1_ps(15.0f))),
+      _mm512_set1_ps(10.0f));
+  return _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(t, t), t), inner);
+}
+
+// fade_quintic_derivative: 30 t t (t (t - 2) + 1), in the same order.
+PROCTEX_KERNEL __m512 dfade16(__m512 t) {
+  const __m512 inner = _mm512_add_ps(_mm512_mul_ps(t, _mm512_sub_ps(t, _mm512_set1_ps(2.0f))),
+                                     _mm512_set1_ps(1.0f));
+  return _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(30.0f), t), t), inner);
+}
+
+PROCTEX_KERNEL __m512 lerp16(__m512 t, __m512 a, __m512 b) {
+  return _mm512_add_ps(a, _mm512_mul_ps(t, _mm512_sub_ps(b, a)));
+}
+
+// corner_gradient_3d for 16 lanes with hashes h (dwords): the same selections (h & 15 < 8: u is
+// x; < 4: v is y; 12 or 14: v is x), the same exact sign flips and one addition; with Grad, the
+// corner's gradient vector g as the reference builds it from +-1 and 0.
+template <bool Grad>
+PROCTEX_KERNEL __m512 grad16(__m512i h, __m512 x, __m512 y, __m512 z, __m512* g) {
+  const __mmask16 u_is_x = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(8));
+  const __mmask16 v_is_y = _mm512_testn_epi32_mask(h, _mm512_set1_epi32(12));
+  const __mmask16 v_is_x =
+      _mm512_cmpeq_epi32_mask(_mm512_and_si512(h, _mm512_set1_epi32(13)), _mm512_set1_epi32(12));
+  const __mmask16 neg_u = _mm512_test_epi32_mask(h, _mm512_set1_epi32(1));
+  const __mmask16 neg_v = _mm512_test_epi32_mask(h, _mm512_set1_epi32(2));
+  const __m512 u = _mm512_mask_blend_ps(u_is_x, y, x);
+  const __m512 v = _mm512_mask_blend_ps(v_is_y, _mm512_mask_blend_ps(v_is_x, z, x), y);
+  const __m512 sign = _mm512_set1_ps(-0.0f);
+  const __m512 su = _mm512_mask_xor_ps(u, neg_u, u, sign);
+  const __m512 sv = _mm512_mask_xor_ps(v, neg_v, v, sign);
+  if constexpr (Grad) {
+    const __m512 one = _mm512_set1_ps(1.0f), minus = _mm512_set1_ps(-1.0f);
+    const __m512 gu = _mm512_mask_blend_ps(neg_u, one, minus);
+    const __m512 gv = _mm512_mask_blend_ps(neg_v, one, minus);
+    g[0] = _mm512_add_ps(_mm512_maskz_mov_ps(u_is_x, gu), _mm512_maskz_mov_ps(v_is_x, gv));
+    g[1] = _mm512_add_ps(_mm512_maskz_mov_ps(static_cast<__mmask16>(~u_is_x), gu),
+                         _mm512_maskz_mov_ps(v_is_y, gv));
+    g[2] = _mm512_maskz_mov_ps(static_cast<__mmask16>(~(v_is_y | v_is_x)), gv);
+  }
+  return _mm512_add_ps(su, sv);
+}
+
+// One lerp step of reduce_corners<D, true> along axis A for the pair (value, hi): the
+// gradients are lerped and, along A, gain the fade's derivative times the difference.
+template <int A, int D>
+PROCTEX_KERNEL void lerp_with_gradient(__m512 s, __m512 ds, __m512& value, __m512 (&g)[D],
+                                       __m512 hi, const __m512 (&ghi)[D]) {
+  const __m512 lo = value;
+#pragma GCC unroll 4
+  for (int b = 0; b < D; ++b) {
+    const __m512 l = lerp16(s, g[b], ghi[b]);
+    g[b] = b == A ? _mm512_add_ps(l, _mm512_mul_ps(ds, _mm512_sub_ps(hi, lo))) : l;
+  }
+  value = lerp16(s, lo, hi);
+}
+
+}  // namespace PROCTEX_ISA_NAMESPACE
+}  // namespace proctex::noise::detail
+
+#pragma GCC diagnostic pop

@@ -31,3 +31,17 @@ target_compile_definitions(atlas_bench PRIVATE PROCTEX_EXAMPLES_DIR="${PROJECT_S
 # against the grid solver, in the same run; the SciPy baseline is rd_surface_scipy.py.
 add_executable(surface_bench surface_bench.cpp)
 target_link_libraries(surface_bench PRIVATE proctex::rd proctex::surface proctex_options)
+
+# proctex's noise against FastNoise2, when its install prefix is given (not a Debian package:
+# ../shared/tools/build-fastnoise2 builds it). Skipped otherwise, with a note.
+set(PROCTEX_FASTNOISE2_ROOT "" CACHE PATH "FastNoise2 install prefix (include/, lib/libFastNoise.a) for bench/fastnoise2_bench")
+if(PROCTEX_FASTNOISE2_ROOT)
+  find_library(FASTNOISE2_LIBRARY FastNoise PATHS "${PROCTEX_FASTNOISE2_ROOT}/lib" NO_DEFAULT_PATH REQUIRED)
+  add_executable(fastnoise2_bench fastnoise2_bench.cpp)
+  target_include_directories(fastnoise2_bench SYSTEM PRIVATE "${PROCTEX_FASTNOISE2_ROOT}/include")
+  target_compile_definitions(fastnoise2_bench PRIVATE FASTNOISE_STATIC_LIB)
+  target_link_libraries(fastnoise2_bench PRIVATE proctex::noise benchmark::benchmark ${FASTNOISE2_LIBRARY}
+    proctex_options)
+else()
+  message(STATUS "bench: no FastNoise2 baseline (give -DPROCTEX_FASTNOISE2_ROOT=$(../shared/tools/build-fastnoise2))")
+endif()

@@ -9,6 +9,7 @@
 #if defined(PROCTEX_ISA_AVX512)
 #include "proctex/noise/detail/gradient2_avx512.h"
 #include "proctex/noise/detail/gradient3_avx512.h"
+#include "proctex/noise/detail/simplex3_avx512.h"
 #endif
 
 namespace proctex::noise::detail {
@@ -153,7 +154,14 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
       });
     case Basis::Simplex:
       if constexpr (D >= 2 && !Periodic) {
-        return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
+        std::size_t done = 0;
+#if defined(PROCTEX_ISA_AVX512)
+        if constexpr (D == 3) {
+          float* g[3] = {grad.v[0], grad.v[1], grad.v[2]};
+          done = simplex3_avx512<Grad>(bp, n, in.v[0], in.v[1], in.v[2], out, g);
+        }
+#endif
+        return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
           return simplex_noise<D, Grad>(bp, p, g);
         });
       }

@@ -44,9 +44,9 @@ struct BakeArgs {
   std::uint64_t max_iterations = 1'000'000;
 };
 
-// The image's colour channels (RGB, or grey) sRGB-encoded for --srgb; alpha stays linear.
-image::Image encoded_for_output(image::Image image, bool srgb) {
-  if (!srgb) return image;
+// For --srgb: the image's colour channels (RGB, or grey) sRGB-encoded in place; alpha stays
+// linear.
+void encode_colour_srgb(image::Image& image) {
   const int colours = image.channels >= 3 ? 3 : 1;
   const auto channels = static_cast<std::size_t>(image.channels);
   for (std::size_t i = 0; i < image.pixel_count(); ++i)
@@ -54,7 +54,6 @@ image::Image encoded_for_output(image::Image image, bool srgb) {
       float& v = image.pixels[i * channels + static_cast<std::size_t>(c)];
       v = encode_srgb(v);
     }
-  return image;
 }
 
 void print_points(const texture::Texture& texture, const vm::ParameterValues& parameters,
@@ -121,10 +120,11 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
         fields[f].sample(points.count, points.P, points.N, planes[f]);
     };
   const auto start = std::chrono::steady_clock::now();
-  const texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
+  texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  image::write_image(encoded_for_output(atlas.image, a.srgb), a.output);
+  if (a.srgb) encode_colour_srgb(atlas.image);
+  image::write_image(atlas.image, a.output);
   const double texels = static_cast<double>(size.width) * size.height;
   std::fprintf(stderr, "%s: %dx%d atlas of %s (%zu triangles, %.1f%% of texels covered), %d spp, %.3f s, %.1f Mtexels/s\n",
                a.output.c_str(), size.width, size.height, a.mesh.c_str(), mesh.triangles.size(),
@@ -158,10 +158,11 @@ void run_bake(const BakeArgs& a) {
   options.max_iterations = a.max_iterations;
   options.reference = a.reference;
   const auto start = std::chrono::steady_clock::now();
-  const image::Image image = texture::bake(*texture, parameters, options);
+  image::Image image = texture::bake(*texture, parameters, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  image::write_image(encoded_for_output(image, a.srgb), a.output);
+  if (a.srgb) encode_colour_srgb(image);
+  image::write_image(image, a.output);
   std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.1f Msamples/s\n", a.output.c_str(),
                size.width, size.height, a.spp * a.spp, seconds,
                static_cast<double>(size.width) * size.height * a.spp * a.spp / seconds * 1e-6);

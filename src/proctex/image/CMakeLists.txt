@@ -8,7 +8,8 @@ add_library(proctex_image
   detail/exr.cpp
   detail/npy.cpp
   detail/oiio_reader.cpp
-  detail/png.cpp)
+  detail/png.cpp
+  detail/png_encode.cpp)
 add_library(proctex::image ALIAS proctex_image)
 
 # Linked through pkg-config, not the OpenImageIO::OpenImageIO target: Debian 12's CMake package
@@ -17,6 +18,7 @@ add_library(proctex::image ALIAS proctex_image)
 pkg_check_modules(OPENIMAGEIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+find_package(ZLIB REQUIRED)  # the PNG encoder deflates strips in parallel itself (detail/png_encode.h)
 
 # OpenImageIO only in a module loaded when a JPEG or TIFF is read (detail/oiio_reader.h):
 # linking it would cost every run of the program 0.36 s of library loading.
@@ -30,7 +32,7 @@ target_compile_definitions(proctex_image PRIVATE
 
 target_link_libraries(proctex_image
   PUBLIC proctex_options proctex::base
-  PRIVATE PkgConfig::OPENEXR PkgConfig::LIBPNG PkgConfig::FFTW3F ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::OPENEXR PkgConfig::LIBPNG ZLIB::ZLIB PkgConfig::FFTW3F ${CMAKE_DL_LIBS})
 
 if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME image_test

@@ -14,6 +14,8 @@
 #include <png.h>
 
 #include "proctex/base/error.h"
+#include "proctex/image/detail/oiio_reader.h"
+#include "proctex/image/detail/png_encode.h"
 
 namespace proctex::image {
 namespace {
@@ -75,6 +77,38 @@ TEST_F(ImageIoTest, PngRoundTripsOneToFourChannels) {
     const fs::path p = path("ramp" + std::to_string(c) + ".png");
     write_image(image, p);
     expect_same(read_image(p), image, 1e-6f);
+  }
+}
+
+// The parallel encoder (detail/png_encode.h) on an image of several strips, with rows that favour
+// each of PNG's filters: libpng and OpenImageIO read back exactly what was written, and the file's
+// bytes do not depend on the thread count.
+TEST_F(ImageIoTest, PngInStripsReadsBackExactlyWhateverTheThreads) {
+  for (int c = 1; c <= 4; ++c) {
+    const int w = 300, h = 1100;
+    std::vector<std::uint8_t> samples(static_cast<std::size_t>(w) * h * static_cast<std::size_t>(c));
+    std::uint32_t state = 12345;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int k = 0; k < c; ++k) {
+          state = state * 1664525u + 1013904223u;
+          const int kind = (y / 7) % 4;  // flat, horizontal ramp, vertical ramp, noise
+          const int v = kind == 0 ? 90 : kind == 1 ? x + 3 * k : kind == 2 ? y + k : static_cast<int>(state >> 24);
+          samples[(static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)) * static_cast<std::size_t>(c) +
+                  static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(v);
+        }
+    const std::vector<std::uint8_t> one = detail::encode_png(samples.data(), w, h, c, 1);
+    const std::vector<std::uint8_t> two = detail::encode_png(samples.data(), w, h, c, 2);
+    EXPECT_EQ(one, two) << c << " channels";
+    const fs::path p = path("strips" + std::to_string(c) + ".png");
+    write_bytes(p, std::string(one.begin(), one.end()));
+    for (const Image& back : {read_image(p), detail::read_with_oiio(p)}) {
+      ASSERT_EQ(back.width, w);
+      ASSERT_EQ(back.height, h);
+      ASSERT_EQ(back.channels, c);
+      for (std::size_t i = 0; i < samples.size(); ++i)
+        ASSERT_EQ(std::lround(back.pixels[i] * 255.0f), samples[i]) << c << " channels, sample " << i;
+    }
   }
 }
 

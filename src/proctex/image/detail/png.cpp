@@ -9,6 +9,7 @@
 #include <string>
 
 #include "proctex/base/error.h"
+#include "proctex/image/detail/png_encode.h"
 
 namespace proctex::image::detail {
 namespace fs = std::filesystem;
@@ -93,34 +94,6 @@ bool decode(std::FILE* file, Decoded& out, PngError& error) {
   return true;
 }
 
-bool encode(std::FILE* file, const std::vector<std::uint8_t>& samples, int width, int height,
-            int channels, PngError& error) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
-                                        PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               kColorTypes[channels - 1], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  const std::size_t row_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
-  for (int y = 0; y < height; ++y)
-    png_write_row(png, samples.data() + static_cast<std::size_t>(y) * row_bytes);
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
 }  // namespace
 
 void write_png(const std::vector<std::uint8_t>& samples, int width, int height, int channels,
@@ -128,11 +101,11 @@ void write_png(const std::vector<std::uint8_t>& samples, int width, int height, 
   auto fail = [&](const std::string& what) {
     return UserError(shown_path.string() + ": cannot write PNG: " + what);
   };
+  const std::vector<std::uint8_t> bytes = encode_png(samples.data(), width, height, channels);
   File file(path, "wb");
   if (!file.handle) throw fail(std::strerror(errno));
-  PngError error;
-  if (!encode(file.handle, samples, width, height, channels, error)) throw fail(error.message);
-  const bool flushed = std::fflush(file.handle) == 0 && !std::ferror(file.handle);
+  const bool flushed = std::fwrite(bytes.data(), 1, bytes.size(), file.handle) == bytes.size() &&
+                       std::fflush(file.handle) == 0 && !std::ferror(file.handle);
   if (!flushed) throw fail(std::strerror(errno));
 }
 

@@ -5,6 +5,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfThreading.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "proctex/base/error.h"
+#include "proctex/base/parallel.h"
 
 namespace proctex::image::detail {
 namespace fs = std::filesystem;
@@ -61,7 +63,13 @@ void write_exr(const Image& image, const fs::path& path, const fs::path& shown_p
       char* base = reinterpret_cast<char*>(const_cast<float*>(image.pixels.data() + c));
       frame.insert(name, Imf::Slice(Imf::FLOAT, base, x_stride, y_stride));
     }
-    Imf::OutputFile file(path.c_str(), header);
+    // ZIP compresses blocks of 16 rows independently: OpenEXR's thread pool does them on every
+    // core (single-threaded, compression took three times as long as baking the image).
+    static const int threads = [] {
+      Imf::setGlobalThreadCount(hardware_threads());
+      return hardware_threads();
+    }();
+    Imf::OutputFile file(path.c_str(), header, threads);
     file.setFrameBuffer(frame);
     file.writePixels(image.height);
   } catch (const std::exception& e) {

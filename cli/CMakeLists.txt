@@ -1,5 +1,6 @@
 add_executable(proctex
   main.cpp
+  huge_page_allocation.cpp
   bake_command.cpp
   check_command.cpp
   info_command.cpp

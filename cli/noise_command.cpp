@@ -164,10 +164,11 @@ void run(const NoiseArgs& a) {
   slice.origin[2] = a.z;
   slice.origin[3] = a.w;
   slice.step = static_cast<double>(a.frequency) / size.width;
-  const std::vector<float> values = noise::sample_slice(n, slice, a.threads);
-
-  image::Image img(slice.width, slice.height, 1);
-  img.pixels = values;
+  image::Image img;
+  img.width = slice.width;
+  img.height = slice.height;
+  img.pixels = noise::sample_slice(n, slice, a.threads);
+  const std::vector<float>& values = img.pixels;
   if (a.stats) {
     const noise::ValueStats s = noise::value_stats(values.data(), values.size());
     nlohmann::json j = {{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"stddev", s.stddev}};

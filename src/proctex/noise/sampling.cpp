@@ -3,30 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
+#include "proctex/base/parallel.h"
+
 namespace proctex::noise {
 
 std::vector<float> sample_slice(const Noise& noise, const Slice& slice, int threads) {
   const std::size_t w = static_cast<std::size_t>(slice.width);
   const std::size_t count = w * static_cast<std::size_t>(slice.height);
-  std::vector<float> coords[4];
   const int dims = noise.dims();
-  for (int a = 0; a < dims; ++a) coords[a].resize(count);
-  for (std::size_t j = 0; j < static_cast<std::size_t>(slice.height); ++j) {
-    // Coordinates in double so that a large origin keeps the pixel spacing.
-    const double y = slice.origin[1] +
-                     (static_cast<double>(slice.height - static_cast<int>(j)) - 0.5) * slice.step;
-    for (std::size_t i = 0; i < w; ++i) {
-      const std::size_t k = j * w + i;
-      coords[0][k] = static_cast<float>(slice.origin[0] + (static_cast<double>(i) + 0.5) * slice.step);
-      if (dims > 1) coords[1][k] = static_cast<float>(y);
-      if (dims > 2) coords[2][k] = static_cast<float>(slice.origin[2]);
-      if (dims > 3) coords[3][k] = static_cast<float>(slice.origin[3]);
-    }
-  }
-  const float* c[4] = {nullptr, nullptr, nullptr, nullptr};
-  for (int a = 0; a < dims; ++a) c[a] = coords[a].data();
   std::vector<float> out(count);
-  noise.evaluate_parallel(count, c, out.data(), nullptr, threads);
+  // Chunk by chunk, each chunk's coordinates made where they are used: full-size coordinate
+  // planes would be fresh memory the kernel must zero, twice the output's size or more.
+  constexpr std::size_t kChunk = 4096;
+  parallel_for_chunks(count, kChunk, threads, [&](std::size_t begin, std::size_t end) {
+    float coords[4][kChunk];
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t j = k / w, i = k % w;
+      // Coordinates in double so that a large origin keeps the pixel spacing.
+      const double y = slice.origin[1] + (static_cast<double>(slice.height - static_cast<int>(j)) - 0.5) * slice.step;
+      coords[0][k - begin] = static_cast<float>(slice.origin[0] + (static_cast<double>(i) + 0.5) * slice.step);
+      if (dims > 1) coords[1][k - begin] = static_cast<float>(y);
+      if (dims > 2) coords[2][k - begin] = static_cast<float>(slice.origin[2]);
+      if (dims > 3) coords[3][k - begin] = static_cast<float>(slice.origin[3]);
+    }
+    const float* c[4] = {coords[0], coords[1], coords[2], coords[3]};
+    noise.evaluate(end - begin, c, out.data() + begin);
+  });
   return out;
 }
 

@@ -161,17 +161,22 @@ void write_npy(const Image& image, const fs::path& path, const fs::path& shown_p
   bytes.push_back(static_cast<char>(header_length & 0xff));
   bytes.push_back(static_cast<char>(header_length >> 8));
   bytes.insert(bytes.end(), header.begin(), header.end());
-  const std::size_t data_offset = bytes.size();
-  bytes.resize(data_offset + image.pixels.size() * sizeof(float));
-  std::memcpy(bytes.data() + data_offset, image.pixels.data(), image.pixels.size() * sizeof(float));
-  if constexpr (std::endian::native == std::endian::big) {
-    for (std::size_t i = data_offset; i < bytes.size(); i += sizeof(float)) {
-      swap_bytes(bytes.data() + i, sizeof(float));
-    }
-  }
-
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  // The floats straight from the image (a copy would be as large as the file), little-endian.
+  const char* data = reinterpret_cast<const char*>(image.pixels.data());
+  const std::size_t data_bytes = image.pixels.size() * sizeof(float);
+  if constexpr (std::endian::native == std::endian::little) {
+    out.write(data, static_cast<std::streamsize>(data_bytes));
+  } else {
+    std::vector<char> block(1 << 16);
+    for (std::size_t at = 0; at < data_bytes; at += block.size()) {
+      const std::size_t n = std::min(block.size(), data_bytes - at);
+      std::memcpy(block.data(), data + at, n);
+      for (std::size_t i = 0; i < n; i += sizeof(float)) swap_bytes(block.data() + i, sizeof(float));
+      out.write(block.data(), static_cast<std::streamsize>(n));
+    }
+  }
   out.close();
   if (!out) {
     throw UserError(shown_path.string() + ": cannot write: " + std::strerror(errno));

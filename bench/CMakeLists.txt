@@ -45,3 +45,8 @@ if(PROCTEX_FASTNOISE2_ROOT)
 else()
   message(STATUS "bench: no FastNoise2 baseline (give -DPROCTEX_FASTNOISE2_ROOT=$(../shared/tools/build-fastnoise2))")
 endif()
+
+# The libnoise baseline of the end-to-end command benchmark (bench/commands/run).
+add_executable(libnoise_slice commands/libnoise_slice.cpp)
+target_include_directories(libnoise_slice SYSTEM PRIVATE ${LIBNOISE_INCLUDE_DIR}/libnoise)
+target_link_libraries(libnoise_slice PRIVATE ${LIBNOISE_LIBRARY} proctex_options)

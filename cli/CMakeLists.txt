@@ -14,6 +14,7 @@ add_executable(proctex
   rd_surface.cpp
   rd_job.cpp
   field_options.cpp
+  output_options.cpp
   cell_textures.cpp
   render_command.cpp
   spectrum_command.cpp

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/field_options.h"
 #include "cli/noise_options.h"
+#include "cli/output_options.h"
 #include "cli/point_file.h"
 #include "cli/texture_loading.h"
 #include "proctex/base/error.h"
@@ -39,6 +40,7 @@ struct BakeArgs {
   bool tileable = false;
   bool reference = false;
   bool srgb = false;
+  std::string compression;
   int threads = 0;
   float time = 0.0f;
   std::uint64_t max_iterations = 1'000'000;
@@ -124,7 +126,7 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (a.srgb) encode_colour_srgb(atlas.image);
-  image::write_image(atlas.image, a.output);
+  image::write_image(atlas.image, a.output, write_options(a.compression, a.output));
   const double texels = static_cast<double>(size.width) * size.height;
   std::fprintf(stderr, "%s: %dx%d atlas of %s (%zu triangles, %.1f%% of texels covered), %d spp, %.3f s, %.1f Mtexels/s\n",
                a.output.c_str(), size.width, size.height, a.mesh.c_str(), mesh.triangles.size(),
@@ -139,6 +141,7 @@ void run_bake(const BakeArgs& a) {
   if (a.points.empty() && a.output.empty()) throw UserError("give -o OUTPUT or --points FILE");
   if (!a.points.empty() && !a.output.empty())
     throw UserError("--points prints values; it cannot be combined with -o");
+  if (!a.output.empty()) write_options(a.compression, a.output);  // checked before the work
   const auto texture = load_texture(a.path);
   vm::ParameterValues parameters(texture->executable());
   texture::apply_settings(parameters, a.settings);
@@ -162,7 +165,7 @@ void run_bake(const BakeArgs& a) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (a.srgb) encode_colour_srgb(image);
-  image::write_image(image, a.output);
+  image::write_image(image, a.output, write_options(a.compression, a.output));
   std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.1f Msamples/s\n", a.output.c_str(),
                size.width, size.height, a.spp * a.spp, seconds,
                static_cast<double>(size.width) * size.height * a.spp * a.spp / seconds * 1e-6);
@@ -208,6 +211,7 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
                 "store the colour sRGB-encoded, as an 8-bit colour map is read (alpha stays linear); "
                 "by default the values are stored as the texture computes them")
       ->excludes(points);
+  add_compression_option(cmd, a.compression);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
 }
 

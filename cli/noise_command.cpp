@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/noise_options.h"
+#include "cli/output_options.h"
 #include "cli/point_file.h"
 #include "proctex/base/error.h"
 #include "proctex/image/image_io.h"
@@ -28,7 +29,7 @@ struct NoiseArgs {
   float frequency = 8.0f, z = 0.0f, w = 0.0f;
   std::uint32_t seed = 0;
   int dims = 2;
-  std::string offset = "0,0", size = "256x256", warp, output, points;
+  std::string offset = "0,0", size = "256x256", warp, output, points, compression;
   bool tileable = false, gradient = false, stats = false;
   int threads = 0;
   CLI::Option* gain_option = nullptr;
@@ -155,6 +156,7 @@ void run(const NoiseArgs& a) {
     return print_point_values(n, file, a.points, a.gradient);
   }
   if (a.output.empty() && !a.stats) throw UserError("give -o OUTPUT, --stats or --points");
+  if (!a.output.empty()) write_options(a.compression, a.output);  // checked before the work
 
   noise::Slice slice;
   slice.width = size.width;
@@ -190,7 +192,7 @@ void run(const NoiseArgs& a) {
   if (png && n.range().lo < 0.0f) {
     for (float& v : img.pixels) v = 0.5f * v + 0.5f;  // signed [-1, 1] -> [0, 1]
   }
-  image::write_image(img, out);
+  image::write_image(img, out, write_options(a.compression, a.output));
 }
 
 }  // namespace
@@ -237,6 +239,7 @@ void add_noise_command(CLI::App& app) {
   cmd->add_flag("--tileable", a.tileable, "periodic noise: the image tiles seamlessly");
   cmd->add_option("--warp", a.warp, "A,F: domain perturbation p + A * noise(p * F)");
   cmd->add_option("--threads", a.threads, "threads (0: all)")->capture_default_str();
+  add_compression_option(cmd, a.compression);
   CLI::Option* output = cmd->add_option("-o,--output", a.output, "output .png, .exr or .npy");
   CLI::Option* points =
       cmd->add_option("--points", a.points, "file of points (one per line, or - for stdin)")

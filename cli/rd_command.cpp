@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/noise_options.h"
+#include "cli/output_options.h"
 #include "cli/progress.h"
 #include "cli/rd_job.h"
 #include "cli/rd_options.h"
@@ -80,6 +81,7 @@ std::string frame_path(const std::string& output, int step) {
 }
 
 void run_rd(const RdArgs& a) {
+  if (!a.compression.empty()) write_options(a.compression, a.output);  // checked before the work
   std::shared_ptr<const texture::Texture> reaction;
   if (a.reaction.ends_with(".ptl") || a.reaction.ends_with(".ir"))
     reaction = load_texture(a.reaction);
@@ -174,7 +176,7 @@ void run_rd(const RdArgs& a) {
   if (ext == ".png")
     image::write_image(picture.colored(grid), a.output);
   else
-    image::write_image(picture.raw(grid), a.output);
+    image::write_image(picture.raw(grid), a.output, write_options(a.compression, a.output));
   const double seconds = std::max(report.seconds, 1e-9);
   std::fprintf(stderr, "%s: %s %dx%d, %d steps of %g%s, %.3f s, %.0f steps/s, %.1f Mcell-updates/s\n",
                a.output.c_str(), model->name().c_str(), size.width, size.height, report.steps,
@@ -229,16 +231,18 @@ void add_rd_command(CLI::App& app) {
                   "with --mesh: a direction field for --anisotropy AX,AY (along, across): along-x|y|z, "
                   "around-x|y|z or TEX.ptl writing `out vec3 direction`");
   cmd->add_option("--retile", a->retile, "with --mesh: also write Turk's re-tiled surface, coloured (.ply)");
+  add_compression_option(cmd, a->compression);
   cmd->add_option("JOB", a->job, "a job file (.toml) describing the run, e.g. a cascade in stages (docs/rd.md)");
   cmd->callback([a, cmd] {
     if (a->job.empty()) return run_rd(*a);
     for (const CLI::Option* option : cmd->get_options())
       if (option->count() > 0 && option->get_name() != "JOB" && option->get_name() != "--threads" &&
-          option->get_name() != "--output")
-        throw UserError(a->job + ": a job file sets the run's options itself (only --threads and -o may be added; " +
-                        option->get_name() + " was given)");
+          option->get_name() != "--output" && option->get_name() != "--compression")
+        throw UserError(a->job + ": a job file sets the run's options itself (only --threads, -o and --compression "
+                        "may be added; " + option->get_name() + " was given)");
     RdArgs job = read_rd_job(a->job);
     job.threads = a->threads;
+    job.compression = a->compression;
     if (!a->output.empty()) job.output = a->output;
     run_rd(job);
   });

@@ -26,6 +26,7 @@ struct Stage {
 // `proctex rd`'s options as given.
 struct RdArgs {
   std::string model = "turing", preset, size = "256x256", output, init = "random";
+  std::string compression;  // --compression, for .exr output
   std::string boundary = "periodic", species, colormap = "grey", diffusion_map, reaction, range;
   std::vector<std::string> params, anisotropy;
   std::optional<int> steps;

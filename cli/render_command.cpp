@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/field_options.h"
 #include "cli/noise_options.h"
+#include "cli/output_options.h"
 #include "cli/progress.h"
 #include "cli/texture_loading.h"
 #include "proctex/base/error.h"
@@ -26,7 +27,7 @@ namespace proctex::cli {
 namespace {
 
 struct RenderArgs {
-  std::string input, object = "torus", output, size, filter, frames, aov, tone_map;
+  std::string input, object = "torus", output, size, filter, frames, aov, tone_map, compression;
   bool object_given = false;
   std::vector<std::string> settings, fields;
   std::optional<int> spp, max_depth;
@@ -117,14 +118,26 @@ render::Settings::Filter parse_filter(const std::string& text) {
 }
 
 void write_outputs(const render::RenderResult& r, const render::Settings& settings,
-                   const std::filesystem::path& out, const std::vector<std::string>& aovs) {
+                   const std::filesystem::path& out, const std::vector<std::string>& aovs,
+                   const image::WriteOptions& options) {
   const std::string ext = lower_extension(out);
-  image::write_image(ext == ".png" ? render::to_display(r.color, settings) : r.color, out);
+  image::write_image(ext == ".png" ? render::to_display(r.color, settings) : r.color, out, options);
   for (const std::string& aov : aovs) {
     const image::Image& img = aov == "normal" ? r.normal : aov == "depth" ? r.depth : r.albedo;
     const std::filesystem::path p = out.parent_path() / (out.stem().string() + "_" + aov + ".exr");
-    image::write_image(img, p);
+    image::write_image(img, p, options);
   }
+}
+
+// --compression for the render's EXR outputs: the image itself, or its AOVs beside a PNG.
+image::WriteOptions render_write_options(const RenderArgs& a, bool aovs) {
+  image::WriteOptions options;
+  if (a.compression.empty()) return options;
+  if (lower_extension(a.output) != ".exr" && !aovs)
+    throw UserError("--compression " + a.compression + ": applies to .exr output (the image or --aov), not '" +
+                    a.output + "'");
+  options.exr_compression = image::parse_exr_compression(a.compression);
+  return options;
 }
 
 void run_render(const RenderArgs& a) {
@@ -144,6 +157,7 @@ void run_render(const RenderArgs& a) {
       start = comma + 1;
     }
   }
+  const image::WriteOptions write = render_write_options(a, !aovs.empty());
   render::Scene scene;
   if (lower_extension(a.input) == ".toml") {
     if (!a.settings.empty() || a.object_given || !a.fields.empty())
@@ -213,7 +227,7 @@ void run_render(const RenderArgs& a) {
     options.progress = [&](int done, int total) { progress.update(done, total); };
     const render::RenderResult result = render::render(scene, options);
     progress.finish();
-    write_outputs(result, scene.settings, out, aovs);
+    write_outputs(result, scene.settings, out, aovs, write);
     std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.2f Mrays/s\n", out.string().c_str(),
                  scene.settings.width, scene.settings.height,
                  scene.settings.spp * scene.settings.spp, result.seconds,
@@ -248,6 +262,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");
   cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");
   cmd->add_option("--tone-map", a->tone_map, "clamp (default) or reinhard: how PNG colours over 1 show");
+  add_compression_option(cmd, a->compression);
   cmd->add_option("--time", a->time, "the textures' input `time`")->capture_default_str();
   cmd->add_option("--frames", a->frames, "A:B: frames A to B-1 of a turntable, OUT_NNNN.ext");
   cmd->add_option("--aov", a->aov, "normal,depth,albedo: also write OUT_NAME.exr");

@@ -14,6 +14,17 @@ head -c 8 "$dir/b.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "not a PNG"
 "$proctex" bake "$examples/marble.ptl" --size 16x8 -o "$dir/m.npy" 2>/dev/null || fail "npy"
 head -c 6 "$dir/m.npy" | grep -q NUMPY || fail "not .npy"
 "$proctex" bake "$examples/cells.ptl" --size 16x16 --spp 3 -o "$dir/c.exr" 2>/dev/null || fail "exr"
+# EXR compressions (image_test checks that each reads back): bad names and other formats are
+# refused before any work.
+for c in none rle zips piz; do
+  "$proctex" bake "$examples/cells.ptl" --size 16x16 --spp 3 --compression $c -o "$dir/c_$c.exr" 2>/dev/null ||
+    fail "exr --compression $c"
+done
+[ "$(stat -c %s "$dir/c_none.exr")" -gt "$(stat -c %s "$dir/c_piz.exr")" ] || fail "piz no smaller than none"
+expect_error 2 "\-\-compression zstd: give zip|none|rle|zips|piz|pxr24|dwaa|dwab" \
+  bake "$examples/cells.ptl" --size 8x8 --compression zstd -o "$dir/out/x.exr"
+expect_error 2 "\-\-compression piz: applies to .exr output, not '$dir/out/x.png'" \
+  bake "$examples/cells.ptl" --size 8x8 --compression piz -o "$dir/out/x.png"
 
 # Points: the brick's colours, 9 significant digits. (0.1, 0.05) is brick, (0.28, 0.05) mortar.
 out=$(printf '0.1 0.05 0\n0.28 0.05 0\n' | "$proctex" bake "$examples/brick.ptl" "${brick_sets[@]}" --points -)

@@ -124,7 +124,7 @@ printf 'output = "x.png"\n[[stages]]\nfreeze = { species = "b", above = 1, below
 expect_error 2 "bad2.toml:3:10: stages\[0\].freeze: give one of above = VALUE or below = VALUE" rd "$dir/bad2.toml"
 printf 'output = "x.png"\n[[stages]]\nfreeze = { species = "q", above = 1 }\n' >"$dir/bad3.toml"
 expect_error 2 "stage 1: freeze: the turing model has no chemical 'q'" rd "$dir/bad3.toml" -o "$dir/out/x.png"
-expect_error 2 "only --threads and -o may be added; --size was given" rd "$dir/grid.toml" --size 8
+expect_error 2 "only --threads, -o and --compression may be added; --size was given" rd "$dir/grid.toml" --size 8
 printf 'model = "turing\n' >"$dir/broken.toml"
 expect_error 2 "broken.toml:1:" rd "$dir/broken.toml"
 

@@ -72,7 +72,20 @@ void check_writable_format(const fs::path& path) {
   }
 }
 
-void write_image(const Image& image, const fs::path& path) {
+ExrCompression parse_exr_compression(const std::string& name, const std::string& option) {
+  static const std::pair<const char*, ExrCompression> kNames[] = {
+      {"zip", ExrCompression::zip},   {"none", ExrCompression::none},   {"rle", ExrCompression::rle},
+      {"zips", ExrCompression::zips}, {"piz", ExrCompression::piz},     {"pxr24", ExrCompression::pxr24},
+      {"dwaa", ExrCompression::dwaa}, {"dwab", ExrCompression::dwab}};
+  std::string names;
+  for (const auto& [text, value] : kNames) {
+    if (name == text) return value;
+    names += (names.empty() ? "" : "|") + std::string(text);
+  }
+  throw UserError(option + " " + name + ": give " + names);
+}
+
+void write_image(const Image& image, const fs::path& path, const WriteOptions& options) {
   check_consistent(image);
   check_writable_format(path);
   const Format format = format_of(path);
@@ -88,7 +101,7 @@ void write_image(const Image& image, const fs::path& path) {
                           image.channels, temp, path);
         break;
       case Format::kExr:
-        detail::write_exr(image, temp, path);
+        detail::write_exr(image, temp, path, options.exr_compression);
         break;
       case Format::kNpy:
         detail::write_npy(image, temp, path);

@@ -12,12 +12,25 @@
 // directory) is a proctex::UserError whose message starts with the path and says what is wrong.
 // Writes go through a temporary file, so a failed write leaves no file behind.
 #include <filesystem>
+#include <string>
 
 #include "proctex/image/image.h"
 
 namespace proctex::image {
 
-void write_image(const Image& image, const std::filesystem::path& path);
+// How EXR files are compressed (OpenEXR's methods): zip (the default, lossless, blocks of 16
+// rows), none, rle, zips (one row per block), piz (lossless wavelet, often the smallest for
+// noisy float data), and the lossy pxr24 (24-bit floats), dwaa and dwab.
+enum class ExrCompression { zip, none, rle, zips, piz, pxr24, dwaa, dwab };
+
+struct WriteOptions {
+  ExrCompression exr_compression = ExrCompression::zip;  // .exr only
+};
+
+// The compression named `name` (as above); UserError naming `option` and listing the names.
+ExrCompression parse_exr_compression(const std::string& name, const std::string& option = "--compression");
+
+void write_image(const Image& image, const std::filesystem::path& path, const WriteOptions& options = {});
 
 // The UserError write_image would throw for the path's extension, before any work is done.
 void check_writable_format(const std::filesystem::path& path);

@@ -1,6 +1,7 @@
 #include "proctex/image/detail/exr.h"
 
 #include <ImfChannelList.h>
+#include <ImfCompression.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -47,12 +48,26 @@ std::string one_line(std::string message) {
   return message.empty() ? std::string("unknown OpenEXR error") : message;
 }
 
+Imf::Compression openexr_compression(ExrCompression c) {
+  switch (c) {
+    case ExrCompression::none: return Imf::NO_COMPRESSION;
+    case ExrCompression::rle: return Imf::RLE_COMPRESSION;
+    case ExrCompression::zips: return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::zip: return Imf::ZIP_COMPRESSION;
+    case ExrCompression::piz: return Imf::PIZ_COMPRESSION;
+    case ExrCompression::pxr24: return Imf::PXR24_COMPRESSION;
+    case ExrCompression::dwaa: return Imf::DWAA_COMPRESSION;
+    case ExrCompression::dwab: return Imf::DWAB_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
 }  // namespace
 
-void write_exr(const Image& image, const fs::path& path, const fs::path& shown_path) {
+void write_exr(const Image& image, const fs::path& path, const fs::path& shown_path, ExrCompression compression) {
   try {
     Imf::Header header(image.width, image.height);
-    header.compression() = Imf::ZIP_COMPRESSION;
+    header.compression() = openexr_compression(compression);
     const std::size_t x_stride = sizeof(float) * static_cast<std::size_t>(image.channels);
     const std::size_t y_stride = x_stride * static_cast<std::size_t>(image.width);
     Imf::FrameBuffer frame;

@@ -3,15 +3,16 @@
 #include <filesystem>
 
 #include "proctex/image/image.h"
+#include "proctex/image/image_io.h"
 
 namespace proctex::image::detail {
 
-// Writes 32-bit float channels, zip-compressed, named as OpenImageIO names them: Y for one
+// Writes 32-bit float channels, compressed as asked (image_io.h), named as OpenImageIO names them: Y for one
 // channel, then R, G, B, A, and channel4, channel5, ... beyond four. No capture date is written,
 // so the same image gives the same bytes. `path` is where the bytes go (a temporary file);
 // `shown_path` is the name used in error messages.
-void write_exr(const Image& image, const std::filesystem::path& path,
-               const std::filesystem::path& shown_path);
+void write_exr(const Image& image, const std::filesystem::path& path, const std::filesystem::path& shown_path,
+               ExrCompression compression);
 
 // Reads the data window of the first part, every channel converted to float: R, G, B, A first
 // (or Y, A), then the others by name (channelN by N). Half and integer channels are converted.

@@ -5,7 +5,9 @@
 // spent 0.16 s in page faults, more than computing it; with huge pages that is 512 times fewer
 // faults (base/page_buffer.h explains the same for the render's film). The system's setting decides:
 // with transparent huge pages off, the advice is ignored and nothing changes. Everything still
-// comes from malloc, so delete is free.
+// comes from malloc, so delete is free. Left out under AddressSanitizer, which must see every
+// allocation itself.
+#if !defined(__SANITIZE_ADDRESS__)
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -76,3 +78,5 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+#endif  // !defined(__SANITIZE_ADDRESS__)

@@ -1,5 +1,6 @@
 #include "proctex/noise/lattice.h"
 
+#include <cstring>
 #include <map>
 #include <mutex>
 
@@ -57,6 +58,12 @@ std::shared_ptr<const Lattice> build(std::uint32_t seed) {
   for (auto& axis : lattice->feature) {
     for (float& f : axis) f = rng.uniform();
   }
+  for (int a = 0; a < 4; ++a)
+    for (int i = 0; i < 256; ++i) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &lattice->feature[a][i], sizeof bits);
+      for (int b = 0; b < 4; ++b) lattice->feature_bytes[a][b][i] = static_cast<std::uint8_t>(bits >> (8 * b));
+    }
   return lattice;
 }
 

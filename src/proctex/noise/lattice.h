@@ -17,6 +17,9 @@ struct Lattice {
   float value[256];
   // Random offsets in [0, 1) per axis for cellular feature points, indexed by a lattice hash.
   float feature[4][256];
+  // The same floats split into their four bytes (feature_bytes[axis][byte][hash], byte 0 the
+  // lowest), for AVX-512 byte-permute look-ups that are then put back together.
+  alignas(64) std::uint8_t feature_bytes[4][4][256];
   std::uint32_t seed = 0;
 };
 

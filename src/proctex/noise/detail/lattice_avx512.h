@@ -5,6 +5,8 @@
 // scalar code so that the kernels give the same bits. Requires AVX512-VBMI.
 #include <immintrin.h>
 
+#include <cstdint>
+
 #include "proctex/noise/detail/basis_params.h"
 
 // GCC 12 reports its own intrinsics' undefined-register idiom as maybe-uninitialized.
@@ -101,6 +103,53 @@ PROCTEX_KERNEL __m512 grad16(__m512i h, __m512 x, __m512 y, __m512 z, __m512* g)
   }
   return _mm512_add_ps(su, sv);
 }
+
+// A 256-entry byte table (one byte plane of a float table, Lattice::feature_bytes) looked up
+// by 64 byte indices; `high` is the indices' top bits (movepi8_mask), shared by the planes.
+PROCTEX_KERNEL __m512i lookup_bytes(const std::uint8_t* table, __m512i index, __mmask64 high) {
+  const __m512i lo = _mm512_permutex2var_epi8(_mm512_load_si512(table), index, _mm512_load_si512(table + 64));
+  const __m512i hi = _mm512_permutex2var_epi8(_mm512_load_si512(table + 128), index, _mm512_load_si512(table + 192));
+  return _mm512_mask_blend_epi8(high, lo, hi);
+}
+
+// Four byte planes looked up in pack_bytes order (lane 16g + i at byte 4i + g), put back
+// together as the four lane groups' floats: a 4x4 byte transpose per dword, as byte pairs
+// (vpermt2b) and then pairs of pairs (vpermt2w).
+struct FloatAssembly {
+  __m512i pairs_low, pairs_high, words_even, words_odd;
+  FloatAssembly() {
+    alignas(64) std::uint8_t low[64], high[64];
+    for (int j = 0; j < 32; ++j) {
+      const int g = j / 16, i = j % 16;
+      low[2 * j] = static_cast<std::uint8_t>(4 * i + g);
+      low[2 * j + 1] = static_cast<std::uint8_t>(64 + 4 * i + g);
+      high[2 * j] = static_cast<std::uint8_t>(4 * i + g + 2);
+      high[2 * j + 1] = static_cast<std::uint8_t>(64 + 4 * i + g + 2);
+    }
+    alignas(64) std::uint16_t even[32], odd[32];
+    for (int i = 0; i < 16; ++i) {
+      even[2 * i] = static_cast<std::uint16_t>(i);
+      even[2 * i + 1] = static_cast<std::uint16_t>(32 + i);
+      odd[2 * i] = static_cast<std::uint16_t>(16 + i);
+      odd[2 * i + 1] = static_cast<std::uint16_t>(48 + i);
+    }
+    pairs_low = _mm512_load_si512(low);
+    pairs_high = _mm512_load_si512(high);
+    words_even = _mm512_load_si512(even);
+    words_odd = _mm512_load_si512(odd);
+  }
+  // planes[b]: byte b (0 the lowest) of each lane's float; out[g]: lane group g's floats.
+  PROCTEX_KERNEL void operator()(const __m512i (&planes)[4], __m512 (&out)[4]) const {
+    const __m512i u0 = _mm512_permutex2var_epi8(planes[0], pairs_low, planes[1]);   // groups 0, 1: bytes 0, 1
+    const __m512i u1 = _mm512_permutex2var_epi8(planes[0], pairs_high, planes[1]);  // groups 2, 3
+    const __m512i v0 = _mm512_permutex2var_epi8(planes[2], pairs_low, planes[3]);   // bytes 2, 3
+    const __m512i v1 = _mm512_permutex2var_epi8(planes[2], pairs_high, planes[3]);
+    out[0] = _mm512_castsi512_ps(_mm512_permutex2var_epi16(u0, words_even, v0));
+    out[1] = _mm512_castsi512_ps(_mm512_permutex2var_epi16(u0, words_odd, v0));
+    out[2] = _mm512_castsi512_ps(_mm512_permutex2var_epi16(u1, words_even, v1));
+    out[3] = _mm512_castsi512_ps(_mm512_permutex2var_epi16(u1, words_odd, v1));
+  }
+};
 
 // One lerp step of reduce_corners<D, true> along axis A for the pair (value, hi): the
 // gradients are lerped and, along A, gain the fade's derivative times the difference.

@@ -56,7 +56,7 @@ PROCTEX_KERNEL void cellular3_group(const BasisParams& bp, const Cellular3Batch&
   const __m512 jitter = _mm512_set1_ps(bp.jitter), half = _mm512_set1_ps(0.5f);
   __m512 best1 = _mm512_set1_ps(3.0e38f), best2 = best1;
   __m512i hash1 = _mm512_setzero_si512();
-#pragma GCC unroll 1
+#pragma GCC unroll 27
   for (int index = 0; index < kCells3; ++index) {
     int offset[3];
     search_offset<1, 3>(index, offset);

@@ -78,9 +78,9 @@ PROCTEX_KERNEL __mmask64 pack_masks(const __mmask16 (&m)[4]) {
 // (with Grad) grad.
 template <bool Grad>
 PROCTEX_KERNEL void simplex3_corner(__m512i h, const __m512 (&d)[3], __m512& n, __m512 (&grad)[3]) {
-  const __m512 r2 = _mm512_add_ps(
-      _mm512_add_ps(_mm512_add_ps(_mm512_setzero_ps(), _mm512_mul_ps(d[0], d[0])), _mm512_mul_ps(d[1], d[1])),
-      _mm512_mul_ps(d[2], d[2]));
+  // ((0 + d0 d0) + d1 d1) + d2 d2, where 0 + d0 d0 is d0 d0 (a square is never -0).
+  const __m512 r2 =
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(d[0], d[0]), _mm512_mul_ps(d[1], d[1])), _mm512_mul_ps(d[2], d[2]));
   // std::max(0.5f - r2, 0.0f): (0 > v) ? 0 : v, which keeps a NaN and a -0 as std::max does.
   const __m512 t = _mm512_max_ps(_mm512_setzero_ps(), _mm512_sub_ps(_mm512_set1_ps(0.5f), r2));
   __m512 g[3];
@@ -108,12 +108,12 @@ PROCTEX_KERNEL void simplex3_group(const Simplex3Group& s, const __m512i (&H)[4]
     __m512 d[3];
 #pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) {
-      // x0 - (step ? 1 : 0) + shift; a lane that does not step subtracts 0, which is x0 itself.
+      // x0 - (step ? 1 : 0) + shift; a lane that does not step subtracts +0, which leaves x0
+      // as it is (even -0), so only the stepping lanes subtract.
       __m512 stepped = s.x0[a];
       if (m == 1) stepped = _mm512_mask_sub_ps(s.x0[a], s.step1[a], s.x0[a], unit);
       if (m == 2) stepped = _mm512_mask_sub_ps(s.x0[a], s.step2[a], s.x0[a], unit);
       if (m == 3) stepped = _mm512_sub_ps(s.x0[a], unit);
-      if (m == 0) stepped = _mm512_sub_ps(s.x0[a], _mm512_setzero_ps());
       d[a] = _mm512_add_ps(stepped, shift);
     }
     simplex3_corner<Grad>(group_hash<G>(H[m]), d, n, g);

@@ -10,6 +10,7 @@
 #include "proctex/noise/detail/gradient2_avx512.h"
 #include "proctex/noise/detail/gradient3_avx512.h"
 #include "proctex/noise/detail/cellular3_avx512.h"
+#include "proctex/noise/detail/simplex2_avx512.h"
 #include "proctex/noise/detail/simplex3_avx512.h"
 #endif
 
@@ -170,6 +171,10 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
       if constexpr (D >= 2 && !Periodic) {
         std::size_t done = 0;
 #if defined(PROCTEX_ISA_AVX512)
+        if constexpr (D == 2) {
+          float* g[2] = {grad.v[0], grad.v[1]};
+          done = simplex2_avx512<Grad>(bp, n, in.v[0], in.v[1], out, g);
+        }
         if constexpr (D == 3) {
           float* g[3] = {grad.v[0], grad.v[1], grad.v[2]};
           done = simplex3_avx512<Grad>(bp, n, in.v[0], in.v[1], in.v[2], out, g);

@@ -9,7 +9,7 @@
 #if defined(PROCTEX_ISA_AVX512)
 #include "proctex/noise/detail/gradient2_avx512.h"
 #include "proctex/noise/detail/gradient3_avx512.h"
-#include "proctex/noise/detail/cellular3_avx512.h"
+#include "proctex/noise/detail/cellular_avx512.h"
 #include "proctex/noise/detail/simplex2_avx512.h"
 #include "proctex/noise/detail/simplex3_avx512.h"
 #endif
@@ -78,15 +78,16 @@ inline void cellular_block(const BasisParams& bp, std::size_t n, const Lanes<D>&
   };
   std::size_t searched = 0;  // lanes whose search a hand-written kernel did
 #if defined(PROCTEX_ISA_AVX512)
-  if constexpr (D == 3 && !Grad && !Periodic) {
+  if constexpr ((D == 2 || D == 3) && !Grad && !Periodic) {
     const CellReturn mode = bp.cell;
-    const float* const p[3] = {in.v[0], in.v[1], in.v[2]};
+    const float* coords[D];
+    for (int a = 0; a < D; ++a) coords[a] = in.v[a];
     if (mode == CellReturn::F1)
-      searched = cellular3_search_avx512<M, false, false>(bp, n, p[0], p[1], p[2], best1, best2, hash1);
+      searched = cellular_search_avx512<D, M, false, false>(bp, n, coords, best1, best2, hash1);
     else if (mode == CellReturn::CellId)
-      searched = cellular3_search_avx512<M, false, true>(bp, n, p[0], p[1], p[2], best1, best2, hash1);
+      searched = cellular_search_avx512<D, M, false, true>(bp, n, coords, best1, best2, hash1);
     else
-      searched = cellular3_search_avx512<M, true, false>(bp, n, p[0], p[1], p[2], best1, best2, hash1);
+      searched = cellular_search_avx512<D, M, true, false>(bp, n, coords, best1, best2, hash1);
   }
 #endif
   for (int index = 0; index < kSearchCells<1, D>; ++index) {

@@ -58,6 +58,11 @@ std::shared_ptr<const Lattice> build(std::uint32_t seed) {
   for (auto& axis : lattice->feature) {
     for (float& f : axis) f = rng.uniform();
   }
+  for (int i = 0; i < 256; ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &lattice->value[i], sizeof bits);
+    for (int b = 0; b < 4; ++b) lattice->value_bytes[b][i] = static_cast<std::uint8_t>(bits >> (8 * b));
+  }
   for (int a = 0; a < 4; ++a)
     for (int i = 0; i < 256; ++i) {
       std::uint32_t bits;

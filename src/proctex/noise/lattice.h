@@ -15,6 +15,8 @@ struct Lattice {
   alignas(64) std::uint8_t perm_bytes[256];
   // Random values in [-1, 1], indexed by a lattice hash (0..255).
   float value[256];
+  // The same floats as four byte planes (value_bytes[byte][hash], byte 0 the lowest), for AVX-512.
+  alignas(64) std::uint8_t value_bytes[4][256];
   // Random offsets in [0, 1) per axis for cellular feature points, indexed by a lattice hash.
   float feature[4][256];
   // The same floats split into their four bytes (feature_bytes[axis][byte][hash], byte 0 the

@@ -12,6 +12,7 @@
 #include "proctex/noise/detail/cellular_avx512.h"
 #include "proctex/noise/detail/simplex2_avx512.h"
 #include "proctex/noise/detail/simplex3_avx512.h"
+#include "proctex/noise/detail/value_avx512.h"
 #endif
 
 namespace proctex::noise::detail {
@@ -141,13 +142,24 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
         return white_noise<D, Grad, Periodic>(bp, p, g);
       });
     case Basis::Value:
-      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
-        return value_noise<D, Grad, Periodic, true>(bp, p, g);
-      });
-    case Basis::ValueLinear:
-      return for_each_lane<D, Grad>(0, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
+    case Basis::ValueLinear: {
+      const bool cubic = basis == Basis::Value;
+      std::size_t done = 0;
+#if defined(PROCTEX_ISA_AVX512)
+      if constexpr (D >= 2 && !Grad && !Periodic) {
+        const float* coords[D];
+        for (int a = 0; a < D; ++a) coords[a] = in.v[a];
+        done = cubic ? value_avx512<D, true>(bp, n, coords, out) : value_avx512<D, false>(bp, n, coords, out);
+      }
+#endif
+      if (cubic)
+        return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
+          return value_noise<D, Grad, Periodic, true>(bp, p, g);
+        });
+      return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {
         return value_noise<D, Grad, Periodic, false>(bp, p, g);
       });
+    }
     case Basis::Gradient: {
       std::size_t done = 0;
 #if defined(PROCTEX_ISA_AVX512)

@@ -102,8 +102,7 @@ inline std::size_t cellular_search_avx512(const BasisParams& bp, std::size_t n, 
   for (; done + 64 <= n; done += 64) {
     __m512 f[D][4];
     __m512i cell[D][4];
-    for (int a = 0; a < D; ++a)
-      for (int g = 0; g < 4; ++g) split16(_mm512_loadu_ps(p[a] + done + 16 * g), f[a][g], cell[a][g]);
+    split_batch<D>(p, done, f, cell);
     // Each axis's cells one before, at and after the point's (mod 256).
     __m512i steps[D][3];
     for (int a = 0; a < D; ++a) {

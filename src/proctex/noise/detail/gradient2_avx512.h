@@ -74,10 +74,8 @@ inline std::size_t gradient2_avx512(const BasisParams& bp, std::size_t n, const 
   for (; done + 64 <= n; done += 64) {
     __m512 f[2][4];
     __m512i cell[2][4];
-    const float* axis[2] = {px, py};
-    for (int a = 0; a < 2; ++a) {
-      for (int g = 0; g < 4; ++g) split16(_mm512_loadu_ps(axis[a] + done + 16 * g), f[a][g], cell[a][g]);
-    }
+    const float* const axis[2] = {px, py};
+    split_batch<2>(axis, done, f, cell);
     const __m512i X0 = pack_bytes(cell[0]), Y0 = pack_bytes(cell[1]);
     const __m512i Y1 = _mm512_add_epi8(Y0, one);
     const __m512i A0 = perm(X0), A1 = perm(_mm512_add_epi8(X0, one));

@@ -71,10 +71,8 @@ inline std::size_t gradient3_avx512(const BasisParams& bp, std::size_t n, const 
   for (; done + 64 <= n; done += 64) {
     __m512 f[3][4];
     __m512i cell[3][4];
-    const float* axis[3] = {px, py, pz};
-    for (int a = 0; a < 3; ++a) {
-      for (int g = 0; g < 4; ++g) split16(_mm512_loadu_ps(axis[a] + done + 16 * g), f[a][g], cell[a][g]);
-    }
+    const float* const axis[3] = {px, py, pz};
+    split_batch<3>(axis, done, f, cell);
     const __m512i X0 = pack_bytes(cell[0]), Y0 = pack_bytes(cell[1]), Z0 = pack_bytes(cell[2]);
     const __m512i X1 = _mm512_add_epi8(X0, one), Y1 = _mm512_add_epi8(Y0, one),
                   Z1 = _mm512_add_epi8(Z0, one);

@@ -5,6 +5,7 @@
 // scalar code so that the kernels give the same bits. Requires AVX512-VBMI.
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 
 #include "proctex/noise/detail/basis_params.h"
@@ -37,6 +38,16 @@ PROCTEX_KERNEL void split16(__m512 x, __m512& fraction, __m512i& cell) {
   const __m512 fl = _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
   cell = _mm512_cvttps_epi32(fl);
   fraction = _mm512_sub_ps(x, fl);
+}
+
+// split16 for the 64 points from `at` of D coordinate arrays: f[a][g] and cell[a][g] hold lane
+// group g (points at + 16g ..) of axis a.
+template <int D>
+PROCTEX_KERNEL void split_batch(const float* const* p, std::size_t at, __m512 (&f)[D][4], __m512i (&cell)[D][4]) {
+#pragma GCC unroll 4
+  for (int a = 0; a < D; ++a)
+#pragma GCC unroll 4
+    for (int g = 0; g < 4; ++g) split16(_mm512_loadu_ps(p[a] + at + 16 * g), f[a][g], cell[a][g]);
 }
 
 // Packs the low bytes of four 16-lane dword vectors (lanes 16g + i, g = 0..3) into one

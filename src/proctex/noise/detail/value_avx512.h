@@ -36,8 +36,7 @@ inline std::size_t value_avx512(const BasisParams& bp, std::size_t n, const floa
   for (; done + 64 <= n; done += 64) {
     __m512 f[D][4];
     __m512i cell[D][4];
-    for (int a = 0; a < D; ++a)
-      for (int g = 0; g < 4; ++g) split16(_mm512_loadu_ps(p[a] + done + 16 * g), f[a][g], cell[a][g]);
+    split_batch<D>(p, done, f, cell);
     // hash_cell<D> of corner k (bit a: axis a at the next cell), axis by axis: the partial hashes
     // of the lower axes' corners, each continued by both cells of the next axis.
     __m512i hash[K];

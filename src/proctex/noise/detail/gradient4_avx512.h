@@ -1,0 +1,134 @@
+#pragma once
+// 4D gradient noise for 64 points at a time with AVX-512: the 16 corners' hashes in byte lanes,
+// each corner's gradient (one of the 4-cube's 32 edge directions, corner_gradient_4d) from four
+// 32-entry register tables indexed by the hash's low 5 bits (vpermt2ps: the same +-1 and +0 the
+// reference builds from bits), and the float arithmetic of gradient_noise<4> (lattice_noise.h)
+// operation for operation, so the results are the same bits. Included only by the AVX-512
+// kernel build (which requires AVX512-VBMI).
+#include <immintrin.h>
+
+#include <cstddef>
+#include <type_traits>
+
+#include "proctex/noise/detail/lattice_avx512.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+namespace proctex::noise::detail {
+inline namespace PROCTEX_ISA_NAMESPACE {
+
+// corner_gradient_4d's vector for each of the 32 low-5-bit hashes, per axis as two halves of
+// 16 floats: bits 3-4 pick the zero axis, bits 0-2 in order the signs of the other three.
+struct Gradient4Table {
+  __m512 lo[4], hi[4];
+  Gradient4Table() {
+    alignas(64) float table[4][32];
+    for (int h = 0; h < 32; ++h) {
+      const int zero = (h >> 3) & 3;
+      for (int a = 0; a < 4; ++a) {
+        const int bit = a - (a > zero ? 1 : 0);
+        table[a][h] = a == zero ? 0.0f : (((h >> bit) & 1) ? -1.0f : 1.0f);
+      }
+    }
+    for (int a = 0; a < 4; ++a) {
+      lo[a] = _mm512_load_ps(table[a]);
+      hi[a] = _mm512_load_ps(table[a] + 16);
+    }
+  }
+};
+
+// The float half for lanes 16G .. 16G+15 of a 64-point batch, from the 16 corner hashes H.
+template <int G, bool Grad>
+PROCTEX_KERNEL void gradient4_group(const Gradient4Table& table, const __m512 (&f)[4][4], const __m512i (&H)[16],
+                                    float* out, float* const* grad) {
+  const __m512 unit = _mm512_set1_ps(1.0f);
+  __m512 d0[4], d1[4], s[4], ds[4];
+  for (int a = 0; a < 4; ++a) {
+    d0[a] = f[a][G];
+    d1[a] = _mm512_sub_ps(f[a][G], unit);
+    s[a] = fade16(f[a][G]);
+    if constexpr (Grad) ds[a] = dfade16(f[a][G]);
+  }
+  __m512 v[16];
+  __m512 cg[16][4];
+#pragma GCC unroll 16
+  for (int k = 0; k < 16; ++k) {
+    const __m512i h = group_hash<G>(H[k]);
+    // sum = 0; sum += c[a] * d[a] for a = 0..3, as the reference (0 + c0 d0 keeps -0 from +0).
+    __m512 sum = _mm512_setzero_ps();
+#pragma GCC unroll 4
+    for (int a = 0; a < 4; ++a) {
+      const __m512 c = _mm512_permutex2var_ps(table.lo[a], h, table.hi[a]);
+      sum = _mm512_add_ps(sum, _mm512_mul_ps(c, ((k >> a) & 1) ? d1[a] : d0[a]));
+      if constexpr (Grad) cg[k][a] = c;
+    }
+    v[k] = sum;
+  }
+  const __m512 scale = _mm512_set1_ps(kGradientScale[4]);
+  if constexpr (!Grad) {
+    // reduce_corners<4, false>: along axis 0 first, pairs (2k, 2k + 1).
+#pragma GCC unroll 4
+    for (int a = 0; a < 4; ++a)
+#pragma GCC unroll 8
+      for (int k = 0; k < (16 >> (a + 1)); ++k) v[k] = lerp16(s[a], v[2 * k], v[2 * k + 1]);
+    _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(v[0], scale));
+  } else {
+    // reduce_corners<4, true>, pair by pair, as gradient3_group does in 3D.
+    const auto step = [&](auto axis) {
+      constexpr int A = decltype(axis)::value;
+      for (int k = 0; k < (16 >> (A + 1)); ++k) {
+        v[k] = v[2 * k];
+        for (int b = 0; b < 4; ++b) cg[k][b] = cg[2 * k][b];
+        lerp_with_gradient<A>(s[A], ds[A], v[k], cg[k], v[2 * k + 1], cg[2 * k + 1]);
+      }
+    };
+    step(std::integral_constant<int, 0>{});
+    step(std::integral_constant<int, 1>{});
+    step(std::integral_constant<int, 2>{});
+    step(std::integral_constant<int, 3>{});
+    _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(v[0], scale));
+    for (int b = 0; b < 4; ++b) _mm512_storeu_ps(grad[b] + 16 * G, _mm512_mul_ps(cg[0][b], scale));
+  }
+}
+
+// Evaluates points [0, n - n % 64) and returns how many it did; the caller does the rest.
+template <bool Grad>
+inline std::size_t gradient4_avx512(const BasisParams& bp, std::size_t n, const float* const* p, float* out,
+                                    float* const* grad) {
+  const PermBytes perm(*bp.lattice);
+  const Gradient4Table table;
+  const __m512i one = _mm512_set1_epi8(1);
+  std::size_t done = 0;
+  for (; done + 64 <= n; done += 64) {
+    __m512 f[4][4];
+    __m512i cell[4][4];
+    split_batch<4>(p, done, f, cell);
+    // hash_cell<4> of corner k (bit a: axis a at the next cell), as value_avx512.h builds them.
+    __m512i H[16];
+    const __m512i x = pack_bytes(cell[0]);
+    H[0] = perm(x);
+    H[1] = perm(_mm512_add_epi8(x, one));
+    for (int a = 1; a < 4; ++a) {
+      const __m512i c = pack_bytes(cell[a]), c1 = _mm512_add_epi8(c, one);
+      for (int j = (1 << a) - 1; j >= 0; --j) {
+        H[j + (1 << a)] = perm(_mm512_add_epi8(H[j], c1));
+        H[j] = perm(_mm512_add_epi8(H[j], c));
+      }
+    }
+    float* g[4] = {nullptr, nullptr, nullptr, nullptr};
+    if constexpr (Grad) {
+      for (int b = 0; b < 4; ++b) g[b] = grad[b] + done;
+    }
+    gradient4_group<0, Grad>(table, f, H, out + done, g);
+    gradient4_group<1, Grad>(table, f, H, out + done, g);
+    gradient4_group<2, Grad>(table, f, H, out + done, g);
+    gradient4_group<3, Grad>(table, f, H, out + done, g);
+  }
+  return done;
+}
+
+}  // namespace PROCTEX_ISA_NAMESPACE
+}  // namespace proctex::noise::detail
+
+#pragma GCC diagnostic pop

@@ -13,6 +13,7 @@
 #include "proctex/noise/detail/cellular_avx512.h"
 #include "proctex/noise/detail/simplex2_avx512.h"
 #include "proctex/noise/detail/simplex3_avx512.h"
+#include "proctex/noise/detail/simplex4_avx512.h"
 #include "proctex/noise/detail/value_avx512.h"
 #endif
 
@@ -197,6 +198,11 @@ inline void basis_block_fixed(const BasisParams& bp, Basis basis, std::size_t n,
         if constexpr (D == 3) {
           float* g[3] = {grad.v[0], grad.v[1], grad.v[2]};
           done = simplex3_avx512<Grad>(bp, n, in.v[0], in.v[1], in.v[2], out, g);
+        }
+        if constexpr (D == 4) {
+          float* g[4] = {grad.v[0], grad.v[1], grad.v[2], grad.v[3]};
+          const float* const p[4] = {in.v[0], in.v[1], in.v[2], in.v[3]};
+          done = simplex4_avx512<Grad>(bp, n, p, out, g);
         }
 #endif
         return for_each_lane<D, Grad>(done, n, in, out, grad, [&](const float* p, float* g) PROCTEX_LAMBDA_KERNEL {

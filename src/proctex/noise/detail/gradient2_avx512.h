@@ -81,14 +81,9 @@ inline std::size_t gradient2_avx512(const BasisParams& bp, std::size_t n, const 
     const __m512i A0 = perm(X0), A1 = perm(_mm512_add_epi8(X0, one));
     const __m512i H[4] = {perm(_mm512_add_epi8(A0, Y0)), perm(_mm512_add_epi8(A1, Y0)), perm(_mm512_add_epi8(A0, Y1)),
                           perm(_mm512_add_epi8(A1, Y1))};
-    float* g[2] = {nullptr, nullptr};
-    if constexpr (Grad) {
-      for (int b = 0; b < 2; ++b) g[b] = grad[b] + done;
-    }
-    gradient2_group<0, Grad>(table, f, H, out + done, g);
-    gradient2_group<1, Grad>(table, f, H, out + done, g);
-    gradient2_group<2, Grad>(table, f, H, out + done, g);
-    gradient2_group<3, Grad>(table, f, H, out + done, g);
+    for_each_group<2, Grad>(grad, done, [&](auto G, float* const* g) PROCTEX_LAMBDA_KERNEL {
+      gradient2_group<G, Grad>(table, f, H, out + done, g);
+    });
   }
   return done;
 }

@@ -86,14 +86,9 @@ inline std::size_t gradient3_avx512(const BasisParams& bp, std::size_t n, const 
         H[i + 2 * j + 4] = perm(_mm512_add_epi8(B, Z1));
       }
     }
-    float* g[3] = {nullptr, nullptr, nullptr};
-    if constexpr (Grad) {
-      for (int b = 0; b < 3; ++b) g[b] = grad[b] + done;
-    }
-    gradient3_group<0, Grad>(f, H, out + done, g);
-    gradient3_group<1, Grad>(f, H, out + done, g);
-    gradient3_group<2, Grad>(f, H, out + done, g);
-    gradient3_group<3, Grad>(f, H, out + done, g);
+    for_each_group<3, Grad>(grad, done, [&](auto G, float* const* g) PROCTEX_LAMBDA_KERNEL {
+      gradient3_group<G, Grad>(f, H, out + done, g);
+    });
   }
   return done;
 }

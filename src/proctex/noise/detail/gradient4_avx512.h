@@ -98,32 +98,16 @@ inline std::size_t gradient4_avx512(const BasisParams& bp, std::size_t n, const 
                                     float* const* grad) {
   const PermBytes perm(*bp.lattice);
   const Gradient4Table table;
-  const __m512i one = _mm512_set1_epi8(1);
   std::size_t done = 0;
   for (; done + 64 <= n; done += 64) {
     __m512 f[4][4];
     __m512i cell[4][4];
     split_batch<4>(p, done, f, cell);
-    // hash_cell<4> of corner k (bit a: axis a at the next cell), as value_avx512.h builds them.
     __m512i H[16];
-    const __m512i x = pack_bytes(cell[0]);
-    H[0] = perm(x);
-    H[1] = perm(_mm512_add_epi8(x, one));
-    for (int a = 1; a < 4; ++a) {
-      const __m512i c = pack_bytes(cell[a]), c1 = _mm512_add_epi8(c, one);
-      for (int j = (1 << a) - 1; j >= 0; --j) {
-        H[j + (1 << a)] = perm(_mm512_add_epi8(H[j], c1));
-        H[j] = perm(_mm512_add_epi8(H[j], c));
-      }
-    }
-    float* g[4] = {nullptr, nullptr, nullptr, nullptr};
-    if constexpr (Grad) {
-      for (int b = 0; b < 4; ++b) g[b] = grad[b] + done;
-    }
-    gradient4_group<0, Grad>(table, f, H, out + done, g);
-    gradient4_group<1, Grad>(table, f, H, out + done, g);
-    gradient4_group<2, Grad>(table, f, H, out + done, g);
-    gradient4_group<3, Grad>(table, f, H, out + done, g);
+    corner_hashes<4>(perm, cell, H);
+    for_each_group<4, Grad>(grad, done, [&](auto G, float* const* g) PROCTEX_LAMBDA_KERNEL {
+      gradient4_group<G, Grad>(table, f, H, out + done, g);
+    });
   }
   return done;
 }

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "proctex/noise/detail/basis_params.h"
 
@@ -161,6 +162,38 @@ struct FloatAssembly {
     out[3] = _mm512_castsi512_ps(_mm512_permutex2var_epi16(u1, words_odd, v1));
   }
 };
+
+// hash_cell<D> of the 2^D corners of each lane's cell (corner k: axis a at the next cell when
+// bit a of k is set), from the cells in pack_bytes order: axis by axis, the partial hashes of
+// the lower axes' corners, each continued by both cells of the next axis.
+template <int D>
+PROCTEX_KERNEL void corner_hashes(const PermBytes& perm, const __m512i (&cell)[D][4], __m512i (&hash)[1 << D]) {
+  const __m512i one = _mm512_set1_epi8(1);
+  const __m512i x = pack_bytes(cell[0]);
+  hash[0] = perm(x);
+  hash[1] = perm(_mm512_add_epi8(x, one));
+  for (int a = 1; a < D; ++a) {
+    const __m512i c = pack_bytes(cell[a]), c1 = _mm512_add_epi8(c, one);
+    for (int j = (1 << a) - 1; j >= 0; --j) {
+      hash[j + (1 << a)] = perm(_mm512_add_epi8(hash[j], c1));
+      hash[j] = perm(_mm512_add_epi8(hash[j], c));
+    }
+  }
+}
+
+// Runs group(G, grad) for the lane groups G = 0..3 of the batch at `at` (G an integral
+// constant, for the templates), with grad pointing at the batch's D gradient outputs when Grad.
+template <int D, bool Grad, class Group>
+PROCTEX_KERNEL void for_each_group(float* const* grad, std::size_t at, Group&& group) {
+  float* g[D] = {};
+  if constexpr (Grad) {
+    for (int b = 0; b < D; ++b) g[b] = grad[b] + at;
+  }
+  group(std::integral_constant<int, 0>{}, g);
+  group(std::integral_constant<int, 1>{}, g);
+  group(std::integral_constant<int, 2>{}, g);
+  group(std::integral_constant<int, 3>{}, g);
+}
 
 // One lerp step of reduce_corners<D, true> along axis A for the pair (value, hi): the
 // gradients are lerped and, along A, gain the fade's derivative times the difference.

@@ -111,14 +111,9 @@ inline std::size_t simplex2_avx512(const BasisParams& bp, std::size_t n, const f
         perm(_mm512_add_epi8(perm(_mm512_mask_add_epi8(C[0], step1[0], C[0], one)),
                              _mm512_mask_add_epi8(C[1], step1[1], C[1], one))),
         perm(_mm512_add_epi8(perm(_mm512_add_epi8(C[0], one)), _mm512_add_epi8(C[1], one)))};
-    float* g[2] = {nullptr, nullptr};
-    if constexpr (Grad) {
-      for (int b = 0; b < 2; ++b) g[b] = grad[b] + done;
-    }
-    simplex2_group<0, Grad>(table, s[0], H, out + done, g);
-    simplex2_group<1, Grad>(table, s[1], H, out + done, g);
-    simplex2_group<2, Grad>(table, s[2], H, out + done, g);
-    simplex2_group<3, Grad>(table, s[3], H, out + done, g);
+    for_each_group<2, Grad>(grad, done, [&](auto G, float* const* g) PROCTEX_LAMBDA_KERNEL {
+      simplex2_group<G, Grad>(table, s[G], H, out + done, g);
+    });
   }
   return done;
 }

@@ -159,14 +159,9 @@ inline std::size_t simplex3_avx512(const BasisParams& bp, std::size_t n, const f
       }
       H[m] = perm(_mm512_add_epi8(perm(_mm512_add_epi8(perm(c[0]), c[1])), c[2]));
     }
-    float* g[3] = {nullptr, nullptr, nullptr};
-    if constexpr (Grad) {
-      for (int b = 0; b < 3; ++b) g[b] = grad[b] + done;
-    }
-    simplex3_group<0, Grad>(s[0], H, out + done, g);
-    simplex3_group<1, Grad>(s[1], H, out + done, g);
-    simplex3_group<2, Grad>(s[2], H, out + done, g);
-    simplex3_group<3, Grad>(s[3], H, out + done, g);
+    for_each_group<3, Grad>(grad, done, [&](auto G, float* const* g) PROCTEX_LAMBDA_KERNEL {
+      simplex3_group<G, Grad>(s[G], H, out + done, g);
+    });
   }
   return done;
 }

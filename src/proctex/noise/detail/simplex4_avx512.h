@@ -141,14 +141,9 @@ inline std::size_t simplex4_avx512(const BasisParams& bp, std::size_t n, const f
       for (int a = 1; a < 4; ++a) h = perm(_mm512_add_epi8(h, c[a]));
       H[m] = h;
     }
-    float* g[4] = {nullptr, nullptr, nullptr, nullptr};
-    if constexpr (Grad) {
-      for (int b = 0; b < 4; ++b) g[b] = grad[b] + done;
-    }
-    simplex4_group<0, Grad>(table, s[0], H, out + done, g);
-    simplex4_group<1, Grad>(table, s[1], H, out + done, g);
-    simplex4_group<2, Grad>(table, s[2], H, out + done, g);
-    simplex4_group<3, Grad>(table, s[3], H, out + done, g);
+    for_each_group<4, Grad>(grad, done, [&](auto G, float* const* g) PROCTEX_LAMBDA_KERNEL {
+      simplex4_group<G, Grad>(table, s[G], H, out + done, g);
+    });
   }
   return done;
 }

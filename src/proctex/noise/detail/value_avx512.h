@@ -30,28 +30,14 @@ inline std::size_t value_avx512(const BasisParams& bp, std::size_t n, const floa
   const Lattice& lattice = *bp.lattice;
   const PermBytes perm(lattice);
   const FloatAssembly assemble;
-  const __m512i one = _mm512_set1_epi8(1);
   __m512 corner[K][4];
   std::size_t done = 0;
   for (; done + 64 <= n; done += 64) {
     __m512 f[D][4];
     __m512i cell[D][4];
     split_batch<D>(p, done, f, cell);
-    // hash_cell<D> of corner k (bit a: axis a at the next cell), axis by axis: the partial hashes
-    // of the lower axes' corners, each continued by both cells of the next axis.
     __m512i hash[K];
-    {
-      const __m512i x = pack_bytes(cell[0]);
-      hash[0] = perm(x);
-      hash[1] = perm(_mm512_add_epi8(x, one));
-    }
-    for (int a = 1; a < D; ++a) {
-      const __m512i c = pack_bytes(cell[a]), c1 = _mm512_add_epi8(c, one);
-      for (int j = (1 << a) - 1; j >= 0; --j) {
-        hash[j + (1 << a)] = perm(_mm512_add_epi8(hash[j], c1));
-        hash[j] = perm(_mm512_add_epi8(hash[j], c));
-      }
-    }
+    corner_hashes<D>(perm, cell, hash);
     for (int k = 0; k < K; ++k) {
       const __mmask64 high = _mm512_movepi8_mask(hash[k]);
       const __m512i planes[4] = {lookup_bytes(lattice.value_bytes[0], hash[k], high),

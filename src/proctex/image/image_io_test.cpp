@@ -135,6 +135,29 @@ TEST_F(ImageIoTest, ExrRoundTripsFloatsExactly) {
   }
 }
 
+// Every lossless compression gives back the same floats; the lossy pxr24 keeps 24 bits of them.
+TEST_F(ImageIoTest, ExrCompressionsReadBack) {
+  Image image(37, 21, 3);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    image.pixels[i] = std::sin(static_cast<float>(i) * 0.37f) * 100.0f + static_cast<float>(i % 7);
+  for (ExrCompression c : {ExrCompression::zip, ExrCompression::none, ExrCompression::rle, ExrCompression::zips,
+                           ExrCompression::piz}) {
+    WriteOptions options;
+    options.exr_compression = c;
+    write_image(image, path("c.exr"), options);
+    expect_same(read_image(path("c.exr")), image, 0.0f);
+  }
+  WriteOptions lossy;
+  lossy.exr_compression = ExrCompression::pxr24;
+  write_image(image, path("lossy.exr"), lossy);
+  const Image back = read_image(path("lossy.exr"));
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    ASSERT_NEAR(back.pixels[i], image.pixels[i], 1e-4f * (1.0f + std::fabs(image.pixels[i])));
+  EXPECT_EQ(parse_exr_compression("piz"), ExrCompression::piz);
+  EXPECT_EQ(error_of([] { parse_exr_compression("zstd", "--compression"); }),
+            "--compression zstd: give zip|none|rle|zips|piz|pxr24|dwaa|dwab");
+}
+
 TEST_F(ImageIoTest, ExrBytesCarryNoTimestamp) {
   // The same image must give the same file at any time: no capture date from the clock.
   const Image image = quantized_ramp(5, 4, 3);

@@ -17,14 +17,15 @@ std::vector<float> sample_slice(const Noise& noise, const Slice& slice, int thre
   constexpr std::size_t kChunk = 4096;
   parallel_for_chunks(count, kChunk, threads, [&](std::size_t begin, std::size_t end) {
     float coords[4][kChunk];
+    std::size_t j = begin / w, i = begin % w;  // the pixel, advanced rather than divided per point
     for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t j = k / w, i = k % w;
       // Coordinates in double so that a large origin keeps the pixel spacing.
       const double y = slice.origin[1] + (static_cast<double>(slice.height - static_cast<int>(j)) - 0.5) * slice.step;
       coords[0][k - begin] = static_cast<float>(slice.origin[0] + (static_cast<double>(i) + 0.5) * slice.step);
       if (dims > 1) coords[1][k - begin] = static_cast<float>(y);
       if (dims > 2) coords[2][k - begin] = static_cast<float>(slice.origin[2]);
       if (dims > 3) coords[3][k - begin] = static_cast<float>(slice.origin[3]);
+      if (++i == w) i = 0, ++j;
     }
     const float* c[4] = {coords[0], coords[1], coords[2], coords[3]};
     noise.evaluate(end - begin, c, out.data() + begin);

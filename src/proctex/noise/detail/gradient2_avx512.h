@@ -47,18 +47,16 @@ PROCTEX_KERNEL void gradient2_group(const Gradient2Table& table, const __m512 (&
     cg[k][1] = ay;
   }
   const __m512 sx = fade16(fx), sy = fade16(fy);
-  const __m512 scale = _mm512_set1_ps(kGradientScale[2]);
   if constexpr (!Grad) {
     const __m512 x0 = lerp16(sx, v[0], v[1]), x1 = lerp16(sx, v[2], v[3]);
-    _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(lerp16(sy, x0, x1), scale));
+    store_scaled<G, 2, Grad>(lerp16(sy, x0, x1), cg[0], kGradientScale[2], out, grad);
   } else {
     const __m512 dsx = dfade16(fx), dsy = dfade16(fy);
     // reduce_corners<2, true>: pairs (0,1) (2,3) along x, then along y.
     lerp_with_gradient<0>(sx, dsx, v[0], cg[0], v[1], cg[1]);
     lerp_with_gradient<0>(sx, dsx, v[2], cg[2], v[3], cg[3]);
     lerp_with_gradient<1>(sy, dsy, v[0], cg[0], v[2], cg[2]);
-    _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(v[0], scale));
-    for (int b = 0; b < 2; ++b) _mm512_storeu_ps(grad[b] + 16 * G, _mm512_mul_ps(cg[0][b], scale));
+    store_scaled<G, 2, Grad>(v[0], cg[0], kGradientScale[2], out, grad);
   }
 }
 

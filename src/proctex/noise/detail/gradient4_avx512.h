@@ -65,14 +65,13 @@ PROCTEX_KERNEL void gradient4_group(const Gradient4Table& table, const __m512 (&
     }
     v[k] = sum;
   }
-  const __m512 scale = _mm512_set1_ps(kGradientScale[4]);
   if constexpr (!Grad) {
     // reduce_corners<4, false>: along axis 0 first, pairs (2k, 2k + 1).
 #pragma GCC unroll 4
     for (int a = 0; a < 4; ++a)
 #pragma GCC unroll 8
       for (int k = 0; k < (16 >> (a + 1)); ++k) v[k] = lerp16(s[a], v[2 * k], v[2 * k + 1]);
-    _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(v[0], scale));
+    store_scaled<G, 4, Grad>(v[0], cg[0], kGradientScale[4], out, grad);
   } else {
     // reduce_corners<4, true>, pair by pair, as gradient3_group does in 3D.
     const auto step = [&](auto axis) {
@@ -87,8 +86,7 @@ PROCTEX_KERNEL void gradient4_group(const Gradient4Table& table, const __m512 (&
     step(std::integral_constant<int, 1>{});
     step(std::integral_constant<int, 2>{});
     step(std::integral_constant<int, 3>{});
-    _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(v[0], scale));
-    for (int b = 0; b < 4; ++b) _mm512_storeu_ps(grad[b] + 16 * G, _mm512_mul_ps(cg[0][b], scale));
+    store_scaled<G, 4, Grad>(v[0], cg[0], kGradientScale[4], out, grad);
   }
 }
 

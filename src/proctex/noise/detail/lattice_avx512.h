@@ -181,6 +181,18 @@ PROCTEX_KERNEL void corner_hashes(const PermBytes& perm, const __m512i (&cell)[D
   }
 }
 
+// Stores lane group G's value times `scale` and, with Grad, its D gradient components times
+// `scale` (the kernels' last step: the noise's normalising factor).
+template <int G, int D, bool Grad>
+PROCTEX_KERNEL void store_scaled(__m512 value, const __m512 (&gradient)[D], float scale, float* out,
+                                 float* const* grad) {
+  const __m512 factor = _mm512_set1_ps(scale);
+  _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(value, factor));
+  if constexpr (Grad) {
+    for (int a = 0; a < D; ++a) _mm512_storeu_ps(grad[a] + 16 * G, _mm512_mul_ps(gradient[a], factor));
+  }
+}
+
 // Runs group(G, grad) for the lane groups G = 0..3 of the batch at `at` (G an integral
 // constant, for the templates), with grad pointing at the batch's D gradient outputs when Grad.
 template <int D, bool Grad, class Group>

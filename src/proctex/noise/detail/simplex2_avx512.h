@@ -79,11 +79,7 @@ PROCTEX_KERNEL void simplex2_group(const Gradient2Table& table, const Simplex2Gr
         g[a] = _mm512_add_ps(g[a], _mm512_sub_ps(_mm512_mul_ps(t4, c[a]), _mm512_mul_ps(radial, d[a])));
     }
   }
-  const __m512 scale = _mm512_set1_ps(kSimplexScale[2]);
-  _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(n, scale));
-  if constexpr (Grad) {
-    for (int a = 0; a < 2; ++a) _mm512_storeu_ps(grad[a] + 16 * G, _mm512_mul_ps(g[a], scale));
-  }
+  store_scaled<G, 2, Grad>(n, g, kSimplexScale[2], out, grad);
 }
 
 // Evaluates points [0, n - n % 64) and returns how many it did; the caller does the rest.

@@ -118,11 +118,7 @@ PROCTEX_KERNEL void simplex3_group(const Simplex3Group& s, const __m512i (&H)[4]
     }
     simplex3_corner<Grad>(group_hash<G>(H[m]), d, n, g);
   }
-  const __m512 scale = _mm512_set1_ps(kSimplexScale[3]);
-  _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(n, scale));
-  if constexpr (Grad) {
-    for (int a = 0; a < 3; ++a) _mm512_storeu_ps(grad[a] + 16 * G, _mm512_mul_ps(g[a], scale));
-  }
+  store_scaled<G, 3, Grad>(n, g, kSimplexScale[3], out, grad);
 }
 
 // Evaluates points [0, n - n % 64) and returns how many it did; the caller does the rest.

@@ -96,11 +96,7 @@ PROCTEX_KERNEL void simplex4_group(const Gradient4Table& table, const Simplex4Gr
         g[a] = _mm512_add_ps(g[a], _mm512_sub_ps(_mm512_mul_ps(t4, c[a]), _mm512_mul_ps(radial, d[a])));
     }
   }
-  const __m512 scale = _mm512_set1_ps(kSimplexScale[4]);
-  _mm512_storeu_ps(out + 16 * G, _mm512_mul_ps(n, scale));
-  if constexpr (Grad) {
-    for (int a = 0; a < 4; ++a) _mm512_storeu_ps(grad[a] + 16 * G, _mm512_mul_ps(g[a], scale));
-  }
+  store_scaled<G, 4, Grad>(n, g, kSimplexScale[4], out, grad);
 }
 
 // Evaluates points [0, n - n % 64) and returns how many it did; the caller does the rest.

@@ -22,6 +22,9 @@ class SplitMix64 {
     state_ += 0x9e3779b97f4a7c15ull;
     return mix64(z);
   }
+  // Skips `count` draws in O(1) (the state only advances by the constant), so that parallel
+  // chunks of one sequence give the same numbers as drawing them in order.
+  constexpr void skip(std::uint64_t count) { state_ += count * 0x9e3779b97f4a7c15ull; }
   // Uniform integer in [0, bound) by Lemire's multiply-shift (bias below 2^-32 for small bounds).
   constexpr std::uint32_t below(std::uint32_t bound) {
     return static_cast<std::uint32_t>(((next() >> 32) * bound) >> 32);

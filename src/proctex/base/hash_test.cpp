@@ -35,4 +35,15 @@ TEST(Hash, SplitMixUniformStaysInRangeAndCoversIt) {
   for (int i = 0; i < 1000; ++i) EXPECT_LT(rng.below(10), 10u);
 }
 
+TEST(Hash, SplitMixSkipGivesTheDrawsItPassesOver) {
+  SplitMix64 in_order(11);
+  for (int i = 0; i < 1000; ++i) in_order.next();
+  SplitMix64 skipped(11);
+  skipped.skip(1000);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(skipped.next(), in_order.next());
+  SplitMix64 none(11), fresh(11);
+  none.skip(0);
+  EXPECT_EQ(none.next(), fresh.next());
+}
+
 }  // namespace proctex

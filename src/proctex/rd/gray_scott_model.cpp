@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "proctex/base/hash.h"
+#include "proctex/base/parallel.h"
 #include "proctex/rd/builtin_models.h"
 #include "proctex/rd/detail/kernels.h"
 
@@ -50,11 +51,17 @@ class GrayScottModel final : public Model {
       const int squares = std::max(1, static_cast<int>(std::lround(get("seeds") * area)));
       domain.add_patches(weight, squares, 100, random);
     }
-    for (std::size_t i = 0; i < grid.cell_count(); ++i) {
-      const float w = weight[i];
-      grid.planes[0][i] = (1.0f - 0.5f * w) * (1.0f + 0.02f * (random.uniform() - 0.5f));
-      grid.planes[1][i] = 0.25f * w * (1.0f + 0.02f * (random.uniform() - 0.5f));
-    }
+    // Two draws per cell, in cell order; chunks skip to their first cell's draws, so that the
+    // start is the same on any number of threads (at 4096x4096 it is a fifth of a run's time).
+    parallel_for_chunks(grid.cell_count(), std::size_t{1} << 18, 0, [&](std::size_t begin, std::size_t end) {
+      SplitMix64 chunk = random;
+      chunk.skip(2 * begin);
+      for (std::size_t i = begin; i < end; ++i) {
+        const float w = weight[i];
+        grid.planes[0][i] = (1.0f - 0.5f * w) * (1.0f + 0.02f * (chunk.uniform() - 0.5f));
+        grid.planes[1][i] = 0.25f * w * (1.0f + 0.02f * (chunk.uniform() - 0.5f));
+      }
+    });
     return grid;
   }
 

@@ -7,7 +7,9 @@ namespace proctex::rd {
 
 Grid::Grid(int w, int h, std::vector<std::string> names)
     : width(w), height(h), species(std::move(names)) {
-  planes.assign(species.size(), std::vector<float>(cell_count(), 0.0f));
+  // Each plane made in place: assign() from one prototype would fill a plane more than needed.
+  planes.reserve(species.size());
+  for (std::size_t s = 0; s < species.size(); ++s) planes.emplace_back(cell_count(), 0.0f);
 }
 
 int Grid::find(std::string_view name) const {

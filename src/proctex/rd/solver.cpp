@@ -14,6 +14,7 @@
 
 #include "proctex/base/error.h"
 #include "proctex/base/float_mode.h"
+#include "proctex/base/page_buffer.h"
 #include "proctex/base/parallel.h"
 #include "proctex/rd/detail/kernels.h"
 #include "proctex/rd/detail/rows.h"
@@ -135,11 +136,15 @@ class AlignedFloats {
   std::size_t size_ = 0;
 };
 
-// The grid in padded rows: each row holds a ghost cell before and after its `width` cells.
+// The grid in padded rows: each row holds a ghost cell before and after its `width` cells. The
+// planes are fresh kernel pages (base/page_buffer.h): nothing is zero-filled up front, and a page
+// is first touched by the thread that writes its rows, so the faults are shared between cores.
 struct PaddedPlanes {
   int width = 0, height = 0;
   std::size_t stride = 0;
-  std::vector<AlignedFloats> planes;
+  std::vector<PageBuffer<float>> planes;
+
+  PaddedPlanes() = default;
 
   PaddedPlanes(int w, int h, std::size_t species) : width(w), height(h), stride(padded_stride(w)) {
     for (std::size_t s = 0; s < species; ++s)
@@ -215,26 +220,36 @@ class Engine {
   }
 
   void load(const Grid& grid) {
-    for (std::size_t s = 0; s < species_; ++s)
-      for (int y = 0; y < height_; ++y) {
+    for_rows([&](int y) {
+      for (std::size_t s = 0; s < species_; ++s) {
         float* row = current_.row(s, y);
         std::copy_n(grid.planes[s].data() + grid.index(0, y), width_, row);
         fill_ghosts(row, width_, options_.boundary);
       }
+    });
   }
 
+  // Copies the state into `grid`, giving it planes first where it has none (Simulation keeps
+  // none while it runs).
   void store(Grid& grid) const {
-    for (std::size_t s = 0; s < species_; ++s)
-      for (int y = 0; y < height_; ++y)
+    for (auto& plane : grid.planes)
+      if (plane.size() != grid.cell_count()) plane = std::vector<float>(grid.cell_count());
+    for_rows([&](int y) {
+      for (std::size_t s = 0; s < species_; ++s)
         std::copy_n(current_.row(s, y), width_, grid.planes[s].data() + grid.index(0, y));
+    });
   }
+
+  // Gives back the buffer the next step writes (taken again by the next advance).
+  void release_scratch() { next_ = PaddedPlanes(); }
 
   // Non-finite floats are those whose magnitude bits are at least infinity's; an integer max
   // over the plane vectorises, where testing each value would not.
   bool finite() const {
     std::uint32_t largest = 0;
     for (const auto& plane : current_.planes)
-      for (float v : plane) largest = std::max(largest, std::bit_cast<std::uint32_t>(v) & 0x7fffffffu);
+      for (std::size_t i = 0; i < plane.size(); ++i)
+        largest = std::max(largest, std::bit_cast<std::uint32_t>(plane[i]) & 0x7fffffffu);
     return largest < 0x7f800000u;
   }
 
@@ -243,6 +258,7 @@ class Engine {
 
   // Advances `count` (<= fused_steps()) sub-steps, the first at simulated time `time`.
   void advance(int count, double time) {
+    if (next_.planes.empty()) next_ = PaddedPlanes(width_, height_, species_);
     const std::size_t bands = static_cast<std::size_t>((height_ + band_ - 1) / band_);
     parallel_for_chunks(bands, 1, options_.threads, [&](std::size_t begin, std::size_t end) {
       // Flush denormals (and treat them as zero) while stepping: concentrations decaying
@@ -274,6 +290,14 @@ class Engine {
       for (std::size_t s = 0; s < species_; ++s) fill_ghosts(current_.row(s, y), width_, options_.boundary);
       last_row = y;
     }
+  }
+
+  // Runs body(y) for every row, in bands on the options' threads.
+  template <class Body>
+  void for_rows(Body body) const {
+    parallel_for_chunks(static_cast<std::size_t>(height_), 64, options_.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t y = begin; y < end; ++y) body(static_cast<int>(y));
+    });
   }
 
   // The physical row of a virtual row index (bands compute rows beyond their edges).
@@ -414,16 +438,29 @@ StepPlan plan_steps(const Model& model, const SolverOptions& options) {
   return plan_steps(stencils(model, options).limit, options);
 }
 
-Simulation::Simulation(const Model& model, const Grid& initial, SolverOptions options)
-    : model_(model), options_(std::move(options)), grid_(initial) {
-  check_options(options_, initial.width, initial.height);
-  if (!options_.frozen.empty() && options_.frozen.size() != initial.cell_count())
+namespace {
+
+// UserError when the options or the grid cannot run (before anything is moved or allocated).
+void check_simulation(const Model& model, const Grid& grid, const SolverOptions& options) {
+  check_options(options, grid.width, grid.height);
+  if (!options.frozen.empty() && options.frozen.size() != grid.cell_count())
     throw UserError("internal: frozen cells need one flag per cell");
-  if (initial.planes.size() != model.species().size())
+  if (grid.planes.size() != model.species().size())
     throw UserError("internal: the grid does not belong to the " + model.name() + " model");
+  plan_steps(model, options);
+}
+
+}  // namespace
+
+Simulation::Simulation(const Model& model, Grid initial, SolverOptions options)
+    : model_(model), options_(std::move(options)), grid_(std::move(initial)) {
+  check_simulation(model, grid_, options_);
   plan_ = plan_steps(model, options_);
-  engine_ = std::make_unique<detail::Engine>(model, initial, options_, stencils(model, options_),
+  engine_ = std::make_unique<detail::Engine>(model, grid_, options_, stencils(model, options_),
                                              plan_);
+  // The engine holds the state now: the grid's own planes are given back while it runs, and
+  // state() fills them again.
+  for (std::vector<float>& plane : grid_.planes) std::vector<float>().swap(plane);
 }
 
 Simulation::~Simulation() = default;
@@ -437,10 +474,24 @@ const Grid& Simulation::state() {
   return grid_;
 }
 
+Grid Simulation::take_state() && {
+  engine_->release_scratch();
+  engine_->store(grid_);
+  engine_.reset();
+  return std::move(grid_);
+}
+
 RunReport simulate(const Model& model, Grid& grid, const SolverOptions& options) {
-  Simulation simulation(model, grid, options);
-  const RunReport report = simulation.advance(options.steps);
-  grid = simulation.state();
+  check_simulation(model, grid, options);  // a bad option leaves `grid` as it was
+  Simulation simulation(model, std::move(grid), options);
+  RunReport report;
+  try {
+    report = simulation.advance(options.steps);
+  } catch (...) {
+    grid = std::move(simulation).take_state();  // as far as it got
+    throw;
+  }
+  grid = std::move(simulation).take_state();
   return report;
 }
 

@@ -82,11 +82,12 @@ struct Progress {
 }
 
 // A running simulation: the grid in the solver's own layout, advanced step by step. Building
-// one allocates and fills the solver's buffers (page faults cost); advancing reuses them.
+// one allocates and fills the solver's buffers (page faults cost); advancing reuses them. The
+// grid is taken by value (move it in): at 4096x4096 each copy of the state is 128 MiB.
 class Simulation {
  public:
   // `model` must outlive the simulation. UserError for bad options (see plan_steps).
-  Simulation(const Model& model, const Grid& initial, SolverOptions options);
+  Simulation(const Model& model, Grid initial, SolverOptions options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -96,6 +97,9 @@ class Simulation {
   RunReport advance(int steps);
   // The grid now.
   const Grid& state();
+  // The grid now, ending the simulation: the solver's buffers are given back first, so that the
+  // state is held at most twice at any time.
+  Grid take_state() &&;
   const StepPlan& plan() const { return plan_; }
 
  private:
@@ -107,7 +111,8 @@ class Simulation {
   detail::Progress progress_;
 };
 
-// Advances `grid` (made by model.initial_state) by options.steps steps.
+// Advances `grid` (made by model.initial_state) by options.steps steps. On a bad option `grid`
+// is left as it was; when a step blows up, it holds the state it reached.
 RunReport simulate(const Model& model, Grid& grid, const SolverOptions& options);
 
 }  // namespace proctex::rd

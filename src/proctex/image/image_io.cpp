@@ -12,6 +12,7 @@
 
 #include "proctex/base/atomic_file.h"
 #include "proctex/base/error.h"
+#include "proctex/base/parallel.h"
 #include "proctex/image/detail/exr.h"
 #include "proctex/image/detail/npy.h"
 #include "proctex/image/detail/oiio_reader.h"
@@ -50,12 +51,18 @@ void check_consistent(const Image& image) {
   }
 }
 
+// 255 v rounded half away from zero, as std::lround does, but without a library call so that it
+// vectorises: for x >= 0, x - trunc(x) is exact. NaN is 0.
 std::vector<std::uint8_t> quantize_to_8bit(const std::vector<float>& pixels) {
   std::vector<std::uint8_t> bytes(pixels.size());
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const float v = std::isnan(pixels[i]) ? 0.0f : std::clamp(pixels[i], 0.0f, 1.0f);
-    bytes[i] = static_cast<std::uint8_t>(std::lround(255.0f * v));
-  }
+  parallel_for_chunks(pixels.size(), std::size_t{1} << 20, 0, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const float p = pixels[i];
+      const float x = 255.0f * (p >= 0.0f ? std::min(p, 1.0f) : 0.0f);  // NaN fails p >= 0
+      const int whole = static_cast<int>(x);
+      bytes[i] = static_cast<std::uint8_t>(whole + (x - static_cast<float>(whole) >= 0.5f ? 1 : 0));
+    }
+  });
   return bytes;
 }
 

@@ -112,6 +112,24 @@ TEST_F(ImageIoTest, PngInStripsReadsBackExactlyWhateverTheThreads) {
   }
 }
 
+// The 8-bit quantiser rounds 255 v half away from zero exactly as std::lround does, also for the
+// floats next to each half step (where adding 0.5 and truncating would round up wrongly).
+TEST_F(ImageIoTest, PngQuantisesLikeLround) {
+  Image image(256 * 5, 1, 1);
+  for (int k = 0; k < 256; ++k) {
+    const float half = (static_cast<float>(k) + 0.5f) / 255.0f;
+    const float around[] = {std::nextafter(half, 0.0f), half, std::nextafter(half, 1.0f),
+                            static_cast<float>(k) / 255.0f, std::nextafter(static_cast<float>(k) / 255.0f, 0.0f)};
+    for (int j = 0; j < 5; ++j) image.pixels[static_cast<std::size_t>(5 * k + j)] = around[j];
+  }
+  write_image(image, path("halves.png"));
+  const Image back = read_image(path("halves.png"));
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const long expected = std::lround(255.0f * std::clamp(image.pixels[i], 0.0f, 1.0f));
+    ASSERT_EQ(std::lround(back.pixels[i] * 255.0f), expected) << "value " << image.pixels[i];
+  }
+}
+
 TEST_F(ImageIoTest, PngStoresClampedValuesWithoutTransferCurve) {
   Image image(4, 1, 1);
   image.pixels = {0.5f, -1.0f, 2.0f, NAN};

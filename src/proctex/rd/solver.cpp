@@ -1,6 +1,7 @@
 #include "proctex/rd/solver.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstdint>
 #include <chrono>
@@ -244,13 +245,20 @@ class Engine {
   void release_scratch() { next_ = PaddedPlanes(); }
 
   // Non-finite floats are those whose magnitude bits are at least infinity's; an integer max
-  // over the plane vectorises, where testing each value would not.
+  // over the plane vectorises, where testing each value would not. The rows are shared between
+  // the threads: at 4096x4096 a check reads 128 MiB.
   bool finite() const {
-    std::uint32_t largest = 0;
-    for (const auto& plane : current_.planes)
-      for (std::size_t i = 0; i < plane.size(); ++i)
-        largest = std::max(largest, std::bit_cast<std::uint32_t>(plane[i]) & 0x7fffffffu);
-    return largest < 0x7f800000u;
+    std::atomic<bool> all_finite{true};
+    for_rows([&](int y) {
+      std::uint32_t largest = 0;
+      for (std::size_t s = 0; s < species_; ++s) {
+        const float* row = current_.row(s, y);
+        for (int x = 0; x < width_; ++x)
+          largest = std::max(largest, std::bit_cast<std::uint32_t>(row[x]) & 0x7fffffffu);
+      }
+      if (largest >= 0x7f800000u) all_finite.store(false, std::memory_order_relaxed);
+    });
+    return all_finite.load();
   }
 
   // Sub-steps per pass: the options' (frozen cells take one at a time).

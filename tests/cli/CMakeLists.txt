@@ -32,3 +32,6 @@ set_tests_properties(cli.synth_score PROPERTIES LABELS quick)
 add_test(NAME cli.synth
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli.synth PROPERTIES LABELS quick)
+add_test(NAME cli.readers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readers_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli.readers PROPERTIES LABELS quick)

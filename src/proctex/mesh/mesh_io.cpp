@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -12,12 +13,18 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "proctex/base/child_process.h"
 #include "proctex/base/error.h"
 #include "proctex/base/transform.h"
+#include "proctex/mesh/detail/merged_mesh.h"
+#include "proctex/mesh/detail/mesh_message.h"
+#include "proctex/mesh/detail/off_reader.h"
 #include "proctex/mesh/normals.h"
 
 // Assimp logs through its DefaultLogger, which is a NullLogger until someone creates one. proctex
@@ -27,6 +34,11 @@
 namespace proctex::mesh {
 namespace fs = std::filesystem;
 namespace {
+
+using detail::MergedMesh;
+
+// CPU seconds the importer may take: far more than any real mesh needs (a 100 MB PLY takes a few).
+constexpr int kImportCpuSeconds = 120;
 
 constexpr std::uint32_t kUnmapped = std::numeric_limits<std::uint32_t>::max();
 
@@ -96,8 +108,9 @@ void check_imported_meshes(const aiScene& scene, const fs::path& path) {
   }
 }
 
-// Reads the file and triangulates it; the scene belongs to `importer`.
-const aiScene& import_scene(Assimp::Importer& importer, const fs::path& path) {
+// Reads the file (or, given `memory`, those bytes with the format named by the path's
+// extension) and triangulates it; the scene belongs to `importer`.
+const aiScene& import_scene(Assimp::Importer& importer, const fs::path& path, std::string_view memory) {
   // A file with bones but no meshes (BVH, MD5) would otherwise become a made-up skeleton mesh.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   auto fail = [&] {
@@ -105,7 +118,11 @@ const aiScene& import_scene(Assimp::Importer& importer, const fs::path& path) {
   };
   try {
     // No post-processing yet (flags 0), so that check_imported_meshes sees the importer's data.
-    const aiScene* scene = importer.ReadFile(path.string(), 0);
+    const std::string hint = path.extension().string().empty() ? "" : path.extension().string().substr(1);
+    // An empty view without data means the file itself.
+    const aiScene* scene = memory.data() == nullptr
+                               ? importer.ReadFile(path.string(), 0)
+                               : importer.ReadFileFromMemory(memory.data(), memory.size(), 0, hint.c_str());
     if (scene == nullptr) throw fail();
     if (scene->mNumMeshes == 0 || scene->mRootNode == nullptr)
       throw mesh_error(path, "the file has no triangles");
@@ -119,14 +136,6 @@ const aiScene& import_scene(Assimp::Importer& importer, const fs::path& path) {
     throw mesh_error(path, "cannot read the mesh: " + one_line(e.what()));
   }
 }
-
-// The output mesh while it is being built: per vertex, whether the file gave a usable normal.
-struct MergedMesh {
-  TriangleMesh mesh;
-  std::vector<char> has_normal;
-  bool any_uv = false;
-  bool any_color = false;
-};
 
 // Appends the triangles of `source` placed by `object_to_world`, with only the vertices they use.
 void append_instance(MergedMesh& merged, const aiMesh& source, const aiMatrix4x4& object_to_world,
@@ -213,13 +222,61 @@ MergedMesh merge_scene(const aiScene& scene, const fs::path& path) {
   return merged;
 }
 
-}  // namespace
+// The child process's work: Assimp reads and merges the file, and the result (or the error)
+// goes back through fd. Nothing here uses threads.
+void import_in_child(int fd, const fs::path& path, std::string_view memory) {
+  try {
+    Assimp::Importer importer;
+    const aiScene& scene = import_scene(importer, path, memory);
+    detail::send_mesh(fd, merge_scene(scene, path));
+  } catch (const UserError& e) {
+    detail::send_error(fd, e.what());
+  } catch (const std::exception& e) {
+    detail::send_error(fd, path.string() + ": cannot read the mesh: " + one_line(e.what()));
+  }
+}
 
-TriangleMesh load_mesh(const fs::path& path) {
-  check_readable(path);
-  Assimp::Importer importer;
-  const aiScene& scene = import_scene(importer, path);
-  MergedMesh merged = merge_scene(scene, path);
+// Assimp runs in a child process: on hostile files it can abort (ai_assert), crash or loop,
+// which would take proctex down with it. What the child sends back is checked again here.
+MergedMesh import_isolated(const fs::path& path, std::string_view memory) {
+  ChildOutcome outcome;
+  try {
+    outcome = run_in_child_process([&](int fd) { import_in_child(fd, path, memory); }, kImportCpuSeconds);
+  } catch (const std::runtime_error& e) {
+    throw mesh_error(path, std::string("cannot start the mesh reader: ") + e.what());
+  }
+  auto message = detail::receive(outcome.output);
+  if (!message || !outcome.exited || outcome.exit_status != 0)
+    throw mesh_error(path, "cannot read the mesh: Assimp failed on it: " + describe_failure(outcome));
+  if (auto* error = std::get_if<std::string>(&*message)) throw UserError(*error);
+  return std::move(std::get<MergedMesh>(*message));
+}
+
+// An OFF file by its extension, or by its first keyword (Assimp would recognise it by content
+// and read it with its own OFF reader).
+bool is_off(const fs::path& path, std::string_view start) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".off" || detail::looks_like_off(start);
+}
+
+std::string read_start(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string start(4096, '\0');
+  in.read(start.data(), static_cast<std::streamsize>(start.size()));
+  start.resize(static_cast<std::size_t>(in.gcount()));
+  return start;
+}
+
+std::string read_whole_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw mesh_error(path, std::string("cannot read: ") + std::strerror(errno));
+  return text;
+}
+
+// Smooth normals where the file gave none, and no uv or colours when no part had them.
+TriangleMesh finish(MergedMesh merged, const fs::path& path) {
   TriangleMesh& mesh = merged.mesh;
   if (mesh.triangles.empty()) throw mesh_error(path, "the file has no triangles");
   if (!merged.any_uv) mesh.uv.clear();
@@ -233,6 +290,20 @@ TriangleMesh load_mesh(const fs::path& path) {
       if (!merged.has_normal[v]) mesh.normals[v] = smooth[v];
   }
   return std::move(merged.mesh);
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const fs::path& path) {
+  check_readable(path);
+  if (is_off(path, read_start(path))) return finish(detail::read_off(read_whole_file(path), path.string()), path);
+  return finish(import_isolated(path, std::string_view()), path);
+}
+
+TriangleMesh load_mesh_from_memory(std::string_view bytes, const fs::path& name) {
+  if (bytes.empty()) throw mesh_error(name, "the file is empty");
+  if (is_off(name, bytes.substr(0, 4096))) return finish(detail::read_off(bytes, name.string()), name);
+  return finish(import_isolated(name, bytes), name);  // bytes.data() is not null: read from memory
 }
 
 }  // namespace proctex::mesh

@@ -1,7 +1,10 @@
 #pragma once
-// Reading triangle meshes from files through Assimp: OBJ, PLY, OFF, STL and glTF (.gltf, .glb);
-// other formats Assimp knows are read too, untested.
+// Reading triangle meshes from files: OFF by proctex's own reader (detail/off_reader.h), OBJ, PLY,
+// STL and glTF (.gltf, .glb) through Assimp, which runs in a child process so that a file it
+// cannot read safely (it asserts, crashes or loops on some) gives an error instead of taking
+// proctex down; other formats Assimp knows are read too, untested.
 #include <filesystem>
+#include <string_view>
 
 #include "proctex/mesh/mesh.h"
 
@@ -19,8 +22,13 @@ namespace proctex::mesh {
 // the triangles so that it stays counter-clockwise seen from the side the normals point to.
 //
 // Throws UserError, its message starting with the path, when the file is missing or empty, Assimp
-// cannot read it (Assimp's message is included), it has no triangles, a vertex position or uv is
-// not finite, or a face refers to a vertex that does not exist. Assimp prints nothing.
+// cannot read it (Assimp's message is included, or how it failed: "Assimp failed on it: it
+// aborted ..."), it has no triangles, a vertex position or uv is not finite, or a face refers to
+// a vertex that does not exist (OFF errors name the line). Assimp prints nothing.
 TriangleMesh load_mesh(const std::filesystem::path& path);
+
+// The same for a file's bytes in memory, its format told by `name`'s extension (the fuzzer's
+// way in; a glTF's external buffers cannot be found this way).
+TriangleMesh load_mesh_from_memory(std::string_view bytes, const std::filesystem::path& name);
 
 }  // namespace proctex::mesh

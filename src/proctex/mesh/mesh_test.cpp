@@ -626,6 +626,55 @@ TEST_F(MeshTest, ANonFiniteVertex) {
             std::string::npos);
 }
 
+// Found by a sweep of hostile files: a truncated OFF aborted the process inside Assimp, and an
+// index past the vertex count was clamped and rendered. Both are proctex's OFF reader's errors
+// now, and a file Assimp does fail on (the same truncated OFF without its extension would be
+// read by Assimp's OFF reader, had proctex not recognised it) only ends its child process.
+TEST_F(MeshTest, HostileOffFilesAreErrorsWithTheLine) {
+  const std::string cut = "OFF\n8 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n# more bytes than six per vertex\n";
+  for (const char* name : {"cut.off", "cut.OFF", "cut_without_extension"}) {
+    const fs::path path = write(name, cut);
+    EXPECT_EQ(load_error(path), path.string() + ": the file ends after 4 of the 8 vertices its header (line 2) promises");
+  }
+  const fs::path bad = write("bad_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  EXPECT_EQ(load_error(bad), bad.string() + ": line 6: vertex index 7 is out of range (the file has 3 vertices)");
+}
+
+// Truncated and corrupted files of every format Assimp reads give a UserError naming the file
+// (whatever Assimp makes of them), never a crash of this process.
+TEST_F(MeshTest, CutAndCorruptedFilesOfEveryFormatAreErrors) {
+  const std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1000\nproperty list uchar int vertex_indices\n"
+                          "end_header\n" + std::string(40, '\x01');
+  std::string stl(84, '\0');
+  stl[80] = '\x10';  // a binary STL header promising 16 triangles, and none of them
+  const std::pair<const char*, std::string> files[] = {
+      {"cut.ply", ply},
+      {"cut.stl", stl},
+      {"cut.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3 4 5\n"},
+      {"cut.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 7}}]}]}"},
+      {"cut.glb", std::string("glTF\x02\0\0\0\xff\xff\0\0", 12)},
+  };
+  for (const auto& [name, bytes] : files) {
+    const fs::path path = write(name, bytes);
+    const std::string message = load_error(path);
+    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << name << ": " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST_F(MeshTest, FromMemoryLikeFromAFile) {
+  const TriangleMesh mesh = load_mesh_from_memory(kTetrahedronObj, "tetra.obj");
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  EXPECT_EQ(load_mesh_from_memory("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t.off").triangles.size(), 1u);
+  try {
+    load_mesh_from_memory("", "empty.ply");
+    ADD_FAILURE() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "empty.ply: the file is empty");
+  }
+}
+
 TEST_F(MeshTest, NoTriangles) {
   EXPECT_NE(load_error(write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n"))
                 .find("the file has no triangles"),

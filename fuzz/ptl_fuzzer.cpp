@@ -17,7 +17,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view source(reinterpret_cast<const char*>(data), size);
-  proctex::lang::CompileOutput output = proctex::lang::compile(source, "fuzz.ptl");
+  proctex::lang::CompileOutput output = proctex::lang::compile(source, "fuzz.ptl", proctex::vm::evaluate_constant);
   if (!output.program) return 0;
   // The front end must only ever produce valid IR.
   if (!proctex::ir::verify(*output.program).empty()) __builtin_trap();

@@ -23,5 +23,7 @@ if(PROCTEX_BUILD_TESTS)
       parser_test.cpp
       checker_test.cpp
       lowering_test.cpp
-    LIBS proctex::lang)
+      ${PROJECT_SOURCE_DIR}/tests/support/vm_constant_evaluator.cpp
+    LIBS proctex::lang proctex::vm)
+  target_include_directories(lang_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endif()

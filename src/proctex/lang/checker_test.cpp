@@ -2,13 +2,14 @@
 #include <gtest/gtest.h>
 
 #include "proctex/lang/compiler.h"
+#include "vm_constant_evaluator.h"
 
 namespace proctex::lang {
 namespace {
 
 // The one error (or warning) of a program, as "line:col: message".
 std::vector<std::string> diagnostics(const std::string& source, Severity severity = Severity::Error) {
-  const CompileOutput out = compile(source, "t.ptl");
+  const CompileOutput out = compile(source, "t.ptl", testing::vm_constant_evaluator());
   std::vector<std::string> result;
   for (const Diagnostic& d : out.diagnostics)
     if (d.severity == severity)
@@ -159,7 +160,7 @@ TEST(Checker, Warnings) {
             (Strings{"1:15: uniform 'Unused' is never used", "5:13: 'x' is read before it is written"}));
   CompileOptions quiet;
   quiet.warnings = false;
-  EXPECT_TRUE(compile(source, "t.ptl", quiet).diagnostics.empty());
+  EXPECT_TRUE(compile(source, "t.ptl", testing::vm_constant_evaluator(), quiet).diagnostics.empty());
   // An out argument is a write, not a read.
   EXPECT_TRUE(diagnostics("void main() {\n  float i; float f = modf(1.5, i);\n  gl_FragColor = vec4(f, i, 0.0, 1.0);\n}",
                           Severity::Warning)

@@ -9,16 +9,16 @@
 
 namespace proctex::lang {
 
-CompileOutput compile(std::string_view source, std::string_view file_name,
+CompileOutput compile(std::string_view source, std::string_view file_name, const ir::ConstantEvaluator& evaluate,
                       const CompileOptions& options) {
   CompileOutput out;
   const std::vector<detail::Token> tokens = detail::lex(source, out.diagnostics);
   detail::TranslationUnit unit = detail::parse(tokens, out.diagnostics);
   detail::CheckedProgram checked;
-  detail::check(unit, checked, out.diagnostics, detail::CheckOptions{options.warnings});
+  detail::check(unit, checked, out.diagnostics, detail::CheckOptions{options.warnings, &evaluate});
   if (!has_errors(out.diagnostics)) {
     try {
-      out.program = detail::lower_program(checked, file_name);
+      out.program = detail::lower_program(checked, file_name, evaluate);
     } catch (const detail::ProgramTooLarge&) {
       out.diagnostics.push_back(Diagnostic{
           Severity::Error, checked.main ? checked.main->loc : SourceLoc{1, 1},

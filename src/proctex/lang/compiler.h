@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "proctex/base/diagnostic.h"
+#include "proctex/ir/passes.h"
 #include "proctex/ir/program.h"
 
 namespace proctex::lang {
@@ -20,8 +21,11 @@ struct CompileOutput {
   std::vector<Diagnostic> diagnostics;  // every error and warning of the run, in source order
 };
 
-// Never throws for a bad program and never crashes or hangs on any input.
-CompileOutput compile(std::string_view source, std::string_view file_name,
+// Never throws for a bad program and never crashes or hangs on any input. `evaluate` computes
+// constant expressions (array sizes, const initialisers, uniform defaults, constant indices) one
+// instruction at a time: pass vm::evaluate_constant, the function the IR's constant folder uses,
+// so that a `const` means what the same expression computes at run time.
+CompileOutput compile(std::string_view source, std::string_view file_name, const ir::ConstantEvaluator& evaluate,
                       const CompileOptions& options = {});
 
 }  // namespace proctex::lang

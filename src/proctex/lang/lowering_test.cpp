@@ -7,6 +7,7 @@
 #include "proctex/ir/printer.h"
 #include "proctex/ir/verify.h"
 #include "proctex/lang/compiler.h"
+#include "vm_constant_evaluator.h"
 
 namespace proctex::lang {
 namespace {
@@ -30,7 +31,7 @@ std::string messages(const CompileOutput& out) {
 }
 
 ir::Program compile_ok(const std::string& source) {
-  CompileOutput out = compile(source, "test.ptl");
+  CompileOutput out = compile(source, "test.ptl", testing::vm_constant_evaluator());
   EXPECT_TRUE(out.program.has_value()) << messages(out);
   if (!out.program) return {};
   const auto problems = ir::verify(*out.program);
@@ -227,7 +228,7 @@ TEST(Lowering, CompilesATypicalTextureQuickly) {
     source += "  c += A * layer" + std::to_string(f) + "(P, " + std::to_string(f + 1) + ".0);\n";
   source += "  gl_FragColor = vec4(mix(c, vec3(1.0), fbm(P)), 1.0);\n}\n";
   const auto start = std::chrono::steady_clock::now();
-  const CompileOutput out = compile(source, "t.ptl");
+  const CompileOutput out = compile(source, "t.ptl", testing::vm_constant_evaluator());
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(out.program.has_value()) << messages(out);
   EXPECT_LT(ms, 10.0);
@@ -241,7 +242,7 @@ TEST(Lowering, OversizedProgramsAreAnError) {
               "(x) + f" + std::to_string(i - 1) + "(x + 1.0) + f" + std::to_string(i - 1) +
               "(x) * f" + std::to_string(i - 1) + "(x); }\n";
   source += "void main() { gl_FragColor = vec4(f12(1.0)); }\n";
-  const CompileOutput out = compile(source, "t.ptl");
+  const CompileOutput out = compile(source, "t.ptl", testing::vm_constant_evaluator());
   EXPECT_FALSE(out.program.has_value());
   ASSERT_FALSE(out.diagnostics.empty());
   EXPECT_NE(out.diagnostics[0].message.find("too large"), std::string::npos);

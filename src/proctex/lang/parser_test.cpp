@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "proctex/lang/compiler.h"
+#include "vm_constant_evaluator.h"
 #include "proctex/lang/detail/lexer.h"
 #include "proctex/lang/detail/parser.h"
 
@@ -97,7 +98,7 @@ TEST(Parser, GarbageNeverHangs) {
       "uniform vec2 S = vec2(0.3, 0.15);\nvarying vec3 P;\nfloat f(inout float a) { a *= 2.0; "
       "return a; }\nvoid main() { for (int i = 0; i < 3; i++) { if (P.x > 0.5) break; } "
       "gl_FragColor = vec4(fbm(P), S, 1.0); }";
-  for (std::size_t n = 0; n <= program.size(); ++n) (void)compile(program.substr(0, n), "prefix");
+  for (std::size_t n = 0; n <= program.size(); ++n) (void)compile(program.substr(0, n), "prefix", testing::vm_constant_evaluator());
   std::uint32_t state = 12345;
   const std::string alphabet = "(){}[];,.=+-*/<>!&|^?:#0123456789abcxyz \n\tvecfloatifforreturnin";
   for (int round = 0; round < 200; ++round) {
@@ -106,8 +107,8 @@ TEST(Parser, GarbageNeverHangs) {
       state = state * 1664525u + 1013904223u;
       soup += alphabet[(state >> 8) % alphabet.size()];
     }
-    (void)compile(soup, "soup");
-    (void)compile(program.substr(0, program.size() / 2) + soup, "mixed");
+    (void)compile(soup, "soup", testing::vm_constant_evaluator());
+    (void)compile(program.substr(0, program.size() / 2) + soup, "mixed", testing::vm_constant_evaluator());
   }
   SUCCEED();
 }

@@ -50,7 +50,7 @@ std::vector<std::string> Texture::field_inputs() const {
 
 CompileResult Texture::compile(std::string_view source, std::string_view file_name,
                                const CompileOptions& options) {
-  lang::CompileOutput output = lang::compile(source, file_name);
+  lang::CompileOutput output = lang::compile(source, file_name, vm::evaluate_constant);
   return finish(std::move(output.program), std::move(output.diagnostics), source, file_name,
                 options);
 }

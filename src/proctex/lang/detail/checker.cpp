@@ -75,7 +75,7 @@ int Checker::array_size(Expr& size) {
     error(size.loc, "array size must be a constant integer expression");
     return 0;
   }
-  const auto value = evaluate_constant(size);
+  const auto value = evaluate_constant(size, *options_.evaluate);
   if (!value || value->empty()) {
     error(size.loc, "array size must be a constant integer expression");
     return 0;
@@ -213,7 +213,7 @@ void Checker::check_initializer(VarSymbol& symbol, Declarator& d) {
                              d.name + "' must be a constant expression");
       return;
     }
-    auto value = evaluate_constant(*d.init);
+    auto value = evaluate_constant(*d.init, *options_.evaluate);
     if (!value) {
       error(d.init->loc, "cannot evaluate the initializer of '" + d.name + "' at compile time");
       return;

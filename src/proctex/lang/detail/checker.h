@@ -2,6 +2,7 @@
 // The type checker: resolves names, types every expression, picks overloads, inserts implicit
 // int->float conversions, folds the constants the language requires, and reports every error it
 // finds. Its result is the annotated tree plus the tables below, which lowering consumes.
+#include "proctex/ir/passes.h"
 #include <deque>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct CheckedProgram {
 
 struct CheckOptions {
   bool warnings = true;
+  const ir::ConstantEvaluator* evaluate = nullptr;  // for constant expressions; must be set
 };
 
 void check(TranslationUnit& unit, CheckedProgram& out, std::vector<Diagnostic>& diagnostics,

@@ -388,7 +388,7 @@ Type Checker::index(Expr& e, Usage usage) {
   }
   const int size = base.is_array() ? base.array : base.is_matrix() ? base.cols : base.rows;
   if (e.args[1]->is_const) {
-    if (auto value = evaluate_constant(*e.args[1]); value && !value->empty()) {
+    if (auto value = evaluate_constant(*e.args[1], *options_.evaluate); value && !value->empty()) {
       const auto n = static_cast<std::int32_t>((*value)[0]);
       if (n < 0 || n >= size)
         error(e.args[1]->loc, "index " + std::to_string(n) + " is out of range for '" +

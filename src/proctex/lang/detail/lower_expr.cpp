@@ -253,7 +253,7 @@ std::optional<std::int32_t> Lowerer::constant_index(const Expr& e, const Value& 
   if (!e.is_const) return std::nullopt;
   if (e.kind == ExprKind::IntLit) return static_cast<std::int32_t>(e.int_value);
   (void)v;
-  if (auto value = evaluate_constant(e); value && !value->empty())
+  if (auto value = evaluate_constant(e, evaluate_); value && !value->empty())
     return static_cast<std::int32_t>((*value)[0]);
   return std::nullopt;
 }

@@ -12,10 +12,11 @@ std::string component_name(const std::string& base, const Type& type, std::size_
   return base + "." + std::to_string(i);
 }
 
-ir::Program lower_program(const CheckedProgram& checked, std::string_view source_name) {
+ir::Program lower_program(const CheckedProgram& checked, std::string_view source_name,
+                          const ir::ConstantEvaluator& evaluate) {
   ir::Program program;
   program.source_name = std::string(source_name);
-  Lowerer lower(program);
+  Lowerer lower(program, evaluate);
   std::map<std::pair<std::string, int>, Reg> input_regs;
   auto input_reg = [&](const std::string& name, int component) {
     auto key = std::make_pair(name, component);

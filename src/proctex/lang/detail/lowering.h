@@ -19,6 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "proctex/ir/passes.h"
 #include "proctex/ir/program.h"
 #include "proctex/lang/detail/ast.h"
 #include "proctex/lang/detail/checker.h"
@@ -80,7 +81,7 @@ struct Effects {
 
 class Lowerer {
  public:
-  explicit Lowerer(ir::Program& program) : p_(program) {}
+  Lowerer(ir::Program& program, const ir::ConstantEvaluator& evaluate) : p_(program), evaluate_(evaluate) {}
 
   // Building blocks (lower_expr.cpp).
   Reg fresh(ir::Type type, const std::string& name = {});
@@ -141,6 +142,7 @@ class Lowerer {
   Reg active_mask(SourceLoc loc);  // the current mask as a register (true where none)
 
   ir::Program& p_;
+  const ir::ConstantEvaluator& evaluate_;  // constant index expressions
   std::unordered_map<const void*, VarState> vars_;
   std::vector<MaskContext> ctx_;
   int region_ = 0;
@@ -156,6 +158,7 @@ void scan_expression(const Expr& e, Effects& effects);
 const VarSymbol* root_variable(const Expr& e);
 
 // The whole program (lower_program.cpp). Throws ProgramTooLarge.
-ir::Program lower_program(const CheckedProgram& checked, std::string_view source_name);
+ir::Program lower_program(const CheckedProgram& checked, std::string_view source_name,
+                          const ir::ConstantEvaluator& evaluate);
 
 }  // namespace proctex::lang::detail

@@ -33,6 +33,23 @@ TEST(Checker, UndeclaredName) {
   EXPECT_EQ(first_error("  float x = bar(1.0);"), "2:13: 'bar' was not declared in this scope");
 }
 
+// An undeclared texture input says how to declare it; an unknown function the nearest built-in.
+TEST(Checker, UndeclaredNamesGetHints) {
+  EXPECT_EQ(first_error("  vec3 q = P;"),
+            "2:12: 'P' was not declared in this scope; it is a texture input: declare it with 'in vec3 P;' before its use");
+  EXPECT_EQ(first_error("  vec2 q = uv;"),
+            "2:12: 'uv' was not declared in this scope; it is a texture input: declare it with 'in vec2 uv;' before its use");
+  EXPECT_EQ(first_error("  float t = time;"),
+            "2:13: 'time' was not declared in this scope; it is a texture input: declare it with 'in float time;' before its use");
+  EXPECT_EQ(first_error("  float n = nosie(1.0);"),
+            "2:13: 'nosie' was not declared in this scope; did you mean the built-in 'noise'?");
+  EXPECT_EQ(first_error("  float s = smoothstp(0.0, 1.0, 0.5);"),
+            "2:13: 'smoothstp' was not declared in this scope; did you mean the built-in 'smoothstep'?");
+  EXPECT_EQ(first_error("  float s = splin(0.5, 0.0, 1.0, 2.0, 3.0);"),
+            "2:13: 'splin' was not declared in this scope; did you mean the built-in 'spline'?");
+  EXPECT_EQ(first_error("  float s = xyzzy(1.0);"), "2:13: 'xyzzy' was not declared in this scope");
+}
+
 TEST(Checker, NoMatchingOverload) {
   EXPECT_EQ(first_error("  vec3 c = mix(vec3(0.0), vec2(1.0), 0.5);"),
             "2:12: no matching function for call to 'mix(vec3, vec2, float)'; candidates are: "
@@ -172,7 +189,7 @@ TEST(Checker, ConstantsAndArraySizes) {
   EXPECT_EQ(first_error("  float x = 1.0; const float y = x;"),
             "2:34: the initializer of const 'y' must be a constant expression");
   EXPECT_EQ(diagnostics("uniform vec3 P0 = P;\nvarying vec3 P;\nvoid main() { gl_FragColor = vec4(P0, 1.0); }")[0],
-            "1:19: 'P' was not declared in this scope");
+            "1:19: 'P' was not declared in this scope; it is a texture input: declare it with 'in vec3 P;' before its use");
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "proctex/lang/detail/builtins.h"
 
+#include <algorithm>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace proctex::lang::detail {
 
@@ -244,6 +247,40 @@ const std::vector<const BuiltinRow*>& builtin_overloads(std::string_view name) {
 }
 
 bool is_builtin_name(std::string_view name) { return by_name().count(name) > 0; }
+
+namespace {
+
+// Edits (insertions, deletions, substitutions and swaps of neighbours) from a to b: the optimal
+// string alignment distance, which counts the typo "nosie" for "noise" as one edit.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string nearest_builtin_name(std::string_view name) {
+  if (name.size() > 64) return "";
+  const std::size_t limit = std::min<std::size_t>(2, std::max<std::size_t>(1, name.size() / 3));
+  std::string best;
+  std::size_t best_distance = limit + 1;
+  auto consider = [&](std::string_view candidate) {
+    const std::size_t d = edit_distance(name, candidate);
+    // Ties go to the alphabetically first name, so that the hint does not depend on hashing.
+    if (d < best_distance || (d == best_distance && candidate < best)) best_distance = d, best = candidate;
+  };
+  for (const auto& [candidate, rows] : by_name()) consider(candidate);
+  consider("spline");
+  return best_distance <= limit ? best : "";
+}
 
 int builtin_param_count(const BuiltinRow& row) {
   return static_cast<int>(letters(row.signature).size()) - 1;

@@ -64,6 +64,9 @@ struct BuiltinShape {
 // The rows named `name` (empty when it is not a built-in).
 const std::vector<const BuiltinRow*>& builtin_overloads(std::string_view name);
 bool is_builtin_name(std::string_view name);
+// The built-in function whose name is nearest to `name` (at most two edits, a third of its
+// length), for "did you mean" hints; empty when none is that near. spline counts too.
+std::string nearest_builtin_name(std::string_view name);
 
 // Parameter (index >= 0) or result (index -1) type of `row` at `shape`; is_out for `out` ones.
 Type builtin_type(const BuiltinRow& row, int index, const BuiltinShape& shape,

@@ -3,10 +3,24 @@
 #include <algorithm>
 #include <set>
 
+#include "proctex/ir/program.h"
 #include "proctex/lang/detail/checker_impl.h"
 #include "proctex/lang/detail/const_eval.h"
 
 namespace proctex::lang::detail {
+
+namespace {
+
+// For an undeclared name that is one of the texture's inputs: how to declare it.
+std::string input_hint(const std::string& name) {
+  const ir::InputInfo* input = ir::find_input(name);
+  if (!input) return "";
+  static const char* kTypes[] = {"", "float", "vec2", "vec3", "vec4"};
+  const char* type = input->components >= 1 && input->components <= 4 ? kTypes[input->components] : "float";
+  return "; it is a texture input: declare it with 'in " + std::string(type) + " " + name + ";' before its use";
+}
+
+}  // namespace
 
 namespace {
 
@@ -92,7 +106,7 @@ Type Checker::ident(Expr& e, Usage usage) {
     else if (structs_.count(e.name))
       error(e.loc, "'" + e.name + "' is a type, not a variable");
     else
-      error(e.loc, "'" + e.name + "' was not declared in this scope");
+      error(e.loc, "'" + e.name + "' was not declared in this scope" + input_hint(e.name));
     return Type::error();
   }
   e.var = var;
@@ -553,8 +567,13 @@ Type Checker::user_or_builtin_call(Expr& c) {
   const auto& users = functions_[c.name];
   const auto& rows = builtin_overloads(c.name);
   if (users.empty() && rows.empty()) {
-    if (scopes_.find(c.name)) error(c.loc, "'" + c.name + "' is not a function");
-    else error(c.loc, "'" + c.name + "' was not declared in this scope");
+    if (scopes_.find(c.name)) {
+      error(c.loc, "'" + c.name + "' is not a function");
+    } else {
+      const std::string near = nearest_builtin_name(c.name);
+      error(c.loc, "'" + c.name + "' was not declared in this scope" +
+                       (near.empty() ? std::string() : "; did you mean the built-in '" + near + "'?"));
+    }
     return Type::error();
   }
   struct Best {

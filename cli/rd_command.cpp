@@ -111,7 +111,7 @@ void run_rd(const RdArgs& a) {
   if (picture.species < 0) {
     std::string names;
     for (const std::string& n : model->species()) names += (names.empty() ? "" : ", ") + n;
-    throw UserError("--species " + shown + ": the " + model->name() +
+    throw SettingError("species", shown, ": the " + model->name() +
                     " model has no chemical '" + shown + "' (its chemicals: " + names + ")");
   }
   if (!a.range.empty()) {
@@ -244,7 +244,11 @@ void add_rd_command(CLI::App& app) {
     job.threads = a->threads;
     job.compression = a->compression;
     if (!a->output.empty()) job.output = a->output;
-    run_rd(job);
+    try {
+      run_rd(job);
+    } catch (const SettingError& e) {
+      throw in_job_terms(e, job);
+    }
   });
 }
 

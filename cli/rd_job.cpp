@@ -57,11 +57,17 @@ class JobReader {
       fail(node.source().begin, key, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
     return i->get();
   }
-  std::vector<std::string> params(const toml::node& node, const std::string& key) const {
+  std::string origin(const toml::source_position& where, const std::string& key) const {
+    return path_ + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " + key;
+  }
+
+  std::vector<std::string> params(const toml::node& node, const std::string& key, RdArgs& a) const {
     const toml::table* table = node.as_table();
     if (!table) fail(node.source().begin, key, "expected a table of NAME = number");
     std::vector<std::string> out;
     for (const auto& [name, value] : *table) {
+      const std::string full = key + "." + std::string(name.str());
+      a.origins.emplace(full, origin(name.source().begin, full));
       char buffer[64];
       std::snprintf(buffer, sizeof buffer, "%.9g", number(value, key + "." + std::string(name.str())));
       out.push_back(std::string(name.str()) + "=" + buffer);
@@ -80,6 +86,7 @@ class JobReader {
     check_keys(root, "", kKeys);
     RdArgs a;
     a.job = path_;
+    for (const auto& [name, value] : root) a.origins.emplace(std::string(name.str()), origin(name.source().begin, std::string(name.str())));
     auto get = [&](std::string_view key) { return root.get(key); };
     if (auto* n = get("model")) a.model = text(*n, "model");
     if (auto* n = get("preset")) a.preset = text(*n, "preset");
@@ -118,24 +125,24 @@ class JobReader {
       const std::string r = text(*n, "reaction");
       a.reaction = r.ends_with(".ptl") || r.ends_with(".ir") ? file(*n, "reaction") : r;
     }
-    if (auto* n = get("params")) a.params = params(*n, "params");
+    if (auto* n = get("params")) a.params = params(*n, "params", a);
     if (auto* n = get("stages")) {
       const toml::array* list = n->as_array();
       if (!list || list->empty()) fail(n->source().begin, "stages", "expected one or more [[stages]]");
-      for (std::size_t i = 0; i < list->size(); ++i) a.stages.push_back(stage((*list)[i], i));
+      for (std::size_t i = 0; i < list->size(); ++i) a.stages.push_back(stage((*list)[i], i, a));
     }
     if (a.output.empty()) fail(root.source().begin, "output", "missing: a job needs output = \"FILE\"");
     return a;
   }
 
-  Stage stage(const toml::node& node, std::size_t index) const {
+  Stage stage(const toml::node& node, std::size_t index, RdArgs& a) const {
     const std::string prefix = "stages[" + std::to_string(index) + "]";
     const toml::table* table = node.as_table();
     if (!table) fail(node.source().begin, prefix, "expected a table ([[stages]])");
     check_keys(*table, prefix + ".", kStageKeys);
     Stage s;
     if (auto* n = table->get("steps")) s.steps = static_cast<int>(integer(*n, prefix + ".steps", 0, 100000000));
-    if (auto* n = table->get("params")) s.params = params(*n, prefix + ".params");
+    if (auto* n = table->get("params")) s.params = params(*n, prefix + ".params", a);
     if (auto* n = table->get("freeze")) {
       const toml::table* f = n->as_table();
       if (!f) fail(n->source().begin, prefix + ".freeze", "expected { species = \"b\", below = 3.0 } (or above)");
@@ -165,6 +172,29 @@ class JobReader {
 RdArgs read_rd_job(const std::string& path) {
   if (!fs::is_regular_file(path)) throw UserError(path + ": cannot open the job file");
   return JobReader(path).read();
+}
+
+
+
+UserError in_job_terms(const SettingError& error, const RdArgs& job) {
+  if (job.job.empty()) return error;
+  std::string key = error.option(), value = error.value();
+  for (char& c : key)
+    if (c == '-') c = '_';
+  std::vector<std::string> keys{key};
+  if (key == "param") {
+    // "--param F=1e40" is params.F = 1e40, at the top or in a stage.
+    std::string name = value.substr(0, value.find('='));
+    if (name.size() >= 2 && name.front() == '\'' && name.back() == '\'') name = name.substr(1, name.size() - 2);
+    const std::size_t equals = value.find('=');
+    value = equals == std::string::npos ? "" : value.substr(equals + 1);  // "--param q": only the name
+    keys = {"params." + name};
+    for (std::size_t i = 0; i < job.stages.size(); ++i) keys.push_back("stages[" + std::to_string(i) + "].params." + name);
+  }
+  for (const std::string& k : keys)
+    if (const auto it = job.origins.find(k); it != job.origins.end())
+      return UserError(it->second + (value.empty() ? "" : " = " + value) + error.rest());
+  return error;
 }
 
 }  // namespace proctex::cli

@@ -20,11 +20,17 @@
 #include <string>
 
 #include "cli/rd_options.h"
+#include "proctex/base/error.h"
 
 namespace proctex::cli {
 
 // UserError "FILE:LINE:COL: KEY: what" for a key that is unknown, of the wrong type or out of
 // range, and for a file that is not TOML.
 RdArgs read_rd_job(const std::string& path);
+
+// The error in the job file's terms, when `job` came from one and gave the value the error is
+// about: "--dt -1: the time step ..." becomes "job.toml:3:1: dt = -1: the time step ...".
+// Otherwise the error as it is.
+UserError in_job_terms(const SettingError& error, const RdArgs& job);
 
 }  // namespace proctex::cli

@@ -25,9 +25,13 @@ GridSize parse_grid_size(const std::string& text) {
 std::pair<std::string, float> parse_param(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw UserError("--param '" + text + "': expected NAME=VALUE, e.g. s=0.0125");
-  const std::string name = text.substr(0, eq);
-  return {name, parse_floats("--param " + name, text.substr(eq + 1), 1, 1)[0]};
+    throw SettingError("param", "'" + text + "'", ": expected NAME=VALUE, e.g. s=0.0125");
+  const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+  try {
+    return {name, parse_floats("--param " + name, value, 1, 1)[0]};
+  } catch (const UserError&) {
+    throw SettingError("param", name + "=" + value, ": '" + value + "' is not a number (or not one a float can hold)");
+  }
 }
 
 AnisotropySetting parse_anisotropy(const std::string& text) {
@@ -41,7 +45,7 @@ AnisotropySetting parse_anisotropy(const std::string& text) {
   const std::vector<float> v = parse_floats("--anisotropy", values, 2, 3);
   setting.value = {v[0], v[1], v.size() > 2 ? v[2] : 0.0f};
   if (!(v[0] > 0.0f) || !(v[1] > 0.0f))
-    throw UserError("--anisotropy '" + text + "': AX and AY scale diffusion and must be above 0");
+    throw SettingError("anisotropy", "'" + text + "'", ": AX and AY scale diffusion and must be above 0");
   return setting;
 }
 
@@ -60,7 +64,7 @@ std::vector<rd::Anisotropy> resolve_anisotropy(const std::vector<AnisotropySetti
     if (!found) {
       std::string names;
       for (const std::string& n : species) names += (names.empty() ? "" : ", ") + n;
-      throw UserError("--anisotropy " + s.species + "=...: no chemical '" + s.species +
+      throw SettingError("anisotropy", s.species + "=...", ": no chemical '" + s.species +
                       "' in this model (its chemicals: " + names + ")");
     }
   }
@@ -141,7 +145,7 @@ void note_substeps(const rd::StepPlan& plan, float dt, const char* what) {
 rd::Boundary parse_boundary(const std::string& text) {
   if (text == "periodic") return rd::Boundary::Periodic;
   if (text == "zero-flux") return rd::Boundary::ZeroFlux;
-  throw UserError("--boundary '" + text + "': expected periodic or zero-flux");
+  throw SettingError("boundary", "'" + text + "'", ": expected periodic or zero-flux");
 }
 
 }  // namespace proctex::cli

@@ -1,6 +1,7 @@
 #pragma once
 // Parsing `proctex rd`'s option values, with errors that name the option and the value.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct RdArgs {
   std::size_t cells = 10000;
   int relax = -1;
   std::string job;            // a job file (cli/rd_job.cpp) gave these
+  // Where the job file gave each key: "job.toml:3:1: dt", by key ("dt", "params.F",
+  // "stages[1].params.s"), so that an error about a value names the line that gave it.
+  std::map<std::string, std::string> origins;
   std::vector<Stage> stages;  // empty: one stage of --steps
 };
 

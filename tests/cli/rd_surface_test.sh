@@ -124,6 +124,13 @@ printf 'output = "x.png"\n[[stages]]\nfreeze = { species = "b", above = 1, below
 expect_error 2 "bad2.toml:3:10: stages\[0\].freeze: give one of above = VALUE or below = VALUE" rd "$dir/bad2.toml"
 printf 'output = "x.png"\n[[stages]]\nfreeze = { species = "q", above = 1 }\n' >"$dir/bad3.toml"
 expect_error 2 "stage 1: freeze: the turing model has no chemical 'q'" rd "$dir/bad3.toml" -o "$dir/out/x.png"
+# A value the job file gave is named by its key and line, not by a command-line flag.
+printf 'model = "gray-scott"\nsize = "16x16"\ndt = -1\noutput = "x.npy"\n' >"$dir/bad4.toml"
+expect_error 2 "bad4.toml:3:1: dt = -1: the time step must be a positive number" rd "$dir/bad4.toml" -o "$dir/out/x.npy"
+printf 'model = "grey-scott"\noutput = "x.npy"\n' >"$dir/bad5.toml"
+expect_error 2 "bad5.toml:1:1: model = grey-scott: unknown model (known: turing" rd "$dir/bad5.toml" -o "$dir/out/x.npy"
+printf 'model = "gray-scott"\nsize = "16x16"\noutput = "x.npy"\n[[stages]]\nsteps = 2\nparams = { q = 1 }\n' >"$dir/bad6.toml"
+expect_error 2 "bad6.toml:6:12: stages\[0\].params.q: the gray-scott model has no parameter 'q'" rd "$dir/bad6.toml" -o "$dir/out/x.npy"
 expect_error 2 "only --threads, -o and --compression may be added; --size was given" rd "$dir/grid.toml" --size 8
 printf 'model = "turing\n' >"$dir/broken.toml"
 expect_error 2 "broken.toml:1:" rd "$dir/broken.toml"

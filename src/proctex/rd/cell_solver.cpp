@@ -265,7 +265,7 @@ CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& gra
   if (initial.planes.size() != model.species().size() || initial.cell_count() != graph.size())
     throw UserError("internal: the state does not belong to the " + model.name() + " model on these cells");
   if (!(options_.dt > 0.0f) || !std::isfinite(options_.dt))
-    throw UserError("--dt " + std::to_string(options_.dt) + ": the time step must be a positive number");
+    throw SettingError("dt", std::to_string(options_.dt), ": the time step must be a positive number");
   if (!options_.diffusion_scale.empty() && options_.diffusion_scale.size() != graph.size())
     throw UserError("internal: the diffusion scale needs one value per cell");
   for (float s : options_.diffusion_scale)
@@ -274,7 +274,7 @@ CellSimulation::CellSimulation(const Model& model, const surface::CellGraph& gra
                       "); give MIN,MAX above 0");
   for (const Anisotropy& a : options_.anisotropy)
     if (!(a.ax > 0.0f) || !(a.ay > 0.0f) || !std::isfinite(a.ax) || !std::isfinite(a.ay))
-      throw UserError("--anisotropy: the scales must be positive numbers");
+      throw SettingError("anisotropy", "", ": the scales must be positive numbers");
   if (!options_.anisotropy.empty() && options_.anisotropy.size() != model.species().size())
     throw UserError("internal: anisotropy needs one entry per species");
   if (!options_.frozen.empty() && options_.frozen.size() != graph.size())

@@ -67,7 +67,7 @@ Colormap parse_colormap(const std::string& text) {
     if (!parse_hex(item, rgb)) {
       std::string names;
       for (const std::string& n : colormap_names()) names += (names.empty() ? "" : ", ") + n;
-      throw UserError("--colormap " + text + ": '" + item +
+      throw SettingError("colormap", text, ": '" + item +
                       "' is neither a colour map (" + names +
                       ") nor a colour as six hex digits (like f2d9a0)");
     }
@@ -75,7 +75,7 @@ Colormap parse_colormap(const std::string& text) {
     start = comma + 1;
   }
   if (map.stops.size() < 2)
-    throw UserError("--colormap " + text + ": give at least two colours");
+    throw SettingError("colormap", text, ": give at least two colours");
   return map;
 }
 

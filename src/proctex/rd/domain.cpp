@@ -79,7 +79,7 @@ std::vector<float> Domain::disturbance(const InitialState& init) const {
     }
   } else if (init.kind == InitialState::Kind::Image) {
     if (graph_)
-      throw UserError("--init IMAGE: a start from an image needs a grid; on a mesh use random or spot");
+      throw SettingError("init", "IMAGE", ": a start from an image needs a grid; on a mesh use random or spot");
     weight = resample_luminance(*init.image, width_, height_);
     for (float& w : weight) w = std::clamp(w, 0.0f, 1.0f);
   }

@@ -15,14 +15,14 @@ void Model::set(const std::string& name, float value) {
   for (Param& p : params_) {
     if (p.name == name) {
       if (!std::isfinite(value))
-        throw UserError("--param " + name + ": the value must be a finite number");
+        throw SettingError("param", name, ": the value must be a finite number");
       p.value = value;
       return;
     }
   }
   std::string known;
   for (const Param& p : params_) known += (known.empty() ? "" : ", ") + p.name;
-  throw UserError("--param " + name + ": the " + this->name() + " model has no parameter '" +
+  throw SettingError("param", name, ": the " + this->name() + " model has no parameter '" +
                   name + "' (its parameters: " + known + ")");
 }
 

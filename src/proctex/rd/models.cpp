@@ -14,18 +14,18 @@ std::unique_ptr<Model> make_model(const std::string& name,
                                   std::shared_ptr<const texture::Texture> reaction) {
   if (name == "general") {
     if (!reaction)
-      throw UserError("--model general: give its reaction term as --reaction FILE.ptl");
+      throw SettingError("model", "general", ": give its reaction term as --reaction FILE.ptl");
     return make_general_model(std::move(reaction));
   }
   if (reaction)
-    throw UserError("--reaction: only the general model takes a PTL reaction term (this is " +
+    throw SettingError("reaction", "", ": only the general model takes a PTL reaction term (this is " +
                     name + ")");
   if (name == "turing") return make_turing_model();
   if (name == "meinhardt") return make_meinhardt_model();
   if (name == "gray-scott") return make_gray_scott_model();
   std::string known;
   for (const std::string& n : model_names()) known += (known.empty() ? "" : ", ") + n;
-  throw UserError("--model " + name + ": unknown model (known: " + known + ")");
+  throw SettingError("model", name, ": unknown model (known: " + known + ")");
 }
 
 const std::vector<Preset>& presets(const std::string& model) {
@@ -41,10 +41,10 @@ void apply_preset(Model& model, const std::string& preset) {
     return;
   }
   if (known.empty())
-    throw UserError("--preset " + preset + ": the " + model.name() + " model has no presets");
+    throw SettingError("preset", preset, ": the " + model.name() + " model has no presets");
   std::string names;
   for (const Preset& p : known) names += (names.empty() ? "" : ", ") + p.name;
-  throw UserError("--preset " + preset + ": unknown preset for " + model.name() + " (known: " +
+  throw SettingError("preset", preset, ": unknown preset for " + model.name() + " (known: " +
                   names + ")");
 }
 

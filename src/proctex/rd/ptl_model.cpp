@@ -109,8 +109,8 @@ class GeneralModel final : public Model {
   void set(const std::string& name, float value) override {
     if (name == "count") {
       if (value != std::floor(value) || value < 1.0f || value > 4.0f)
-        throw UserError("--param count=" + std::to_string(value) +
-                        ": the general model has 1 to 4 chemicals");
+        throw SettingError("param", "count=" + std::to_string(value),
+                           ": the general model has 1 to 4 chemicals");
       set_species(std::vector<std::string>(kNames, kNames + static_cast<int>(value)));
     }
     for (const Param& p : params())
@@ -118,7 +118,7 @@ class GeneralModel final : public Model {
     for (const ir::Parameter& p : texture_->program().params) {
       if (p.name == name) {
         if (p.regs.size() != 1)
-          throw UserError("--param " + name + ": the uniform is a " + p.type +
+          throw SettingError("param", name, ": the uniform is a " + p.type +
                           "; only float uniforms can be set with --param");
         uniforms_.set(name, {static_cast<double>(value)});
         return;

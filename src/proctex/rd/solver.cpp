@@ -57,7 +57,7 @@ Stencils stencils(const Model& model, const SolverOptions& options) {
     throw UserError("internal: anisotropy needs one entry per species");
   const double h = model.spacing();
   if (!(h > 0.0) || !std::isfinite(h))
-    throw UserError("--param h=" + number(h) + ": the grid spacing must be positive");
+    throw SettingError("param", "h=" + number(h), ": the grid spacing must be positive");
   double max_scale = 1.0;
   if (!options.diffusion_scale.empty())
     max_scale = *std::max_element(options.diffusion_scale.begin(), options.diffusion_scale.end());
@@ -82,13 +82,13 @@ Stencils stencils(const Model& model, const SolverOptions& options) {
 
 void check_options(const SolverOptions& o, int width, int height) {
   if (!(o.dt > 0.0f) || !std::isfinite(o.dt))
-    throw UserError("--dt " + number(o.dt) + ": the time step must be a positive number");
-  if (o.steps < 0) throw UserError("--steps " + std::to_string(o.steps) + ": must not be negative");
+    throw SettingError("dt", number(o.dt), ": the time step must be a positive number");
+  if (o.steps < 0) throw SettingError("steps", std::to_string(o.steps), ": must not be negative");
   for (const Anisotropy& a : o.anisotropy) {
     if (!(a.ax > 0.0f) || !(a.ay > 0.0f) || !std::isfinite(a.ax) || !std::isfinite(a.ay) ||
         !std::isfinite(a.angle_degrees))
-      throw UserError("--anisotropy " + number(a.ax) + "," + number(a.ay) + "," +
-                      number(a.angle_degrees) + ": the scales must be positive numbers");
+      throw SettingError("anisotropy", number(a.ax) + "," + number(a.ay) + "," + number(a.angle_degrees),
+                         ": the scales must be positive numbers");
   }
   if (!o.diffusion_scale.empty()) {
     if (o.diffusion_scale.size() !=
@@ -421,7 +421,7 @@ StepPlan plan_steps(double limit, const SolverOptions& options, const char* rule
   plan.dt = options.dt;
   if (static_cast<double>(options.dt) > limit * (1.0 + 1e-6)) {
     if (options.strict)
-      throw UserError("--dt " + number(options.dt) + " exceeds the explicit stability limit " +
+      throw SettingError("dt", number(options.dt), " exceeds the explicit stability limit " +
                       number(limit) +
                       " for these diffusion rates (" + rule + "); "
                       "give a smaller --dt, or leave out --strict to sub-step");
@@ -429,7 +429,7 @@ StepPlan plan_steps(double limit, const SolverOptions& options, const char* rule
     // is only neutral for diffusion, and a reaction's own dynamics can make it grow.
     const double target = 0.9 * limit;
     if (!(static_cast<double>(options.dt) / target < 1e6))
-      throw UserError("--dt " + number(options.dt) + " would need more than a million sub-steps per step: the "
+      throw SettingError("dt", number(options.dt), " would need more than a million sub-steps per step: the "
                       "stability limit is " + number(limit) + " (diffusion rates or weights too large)");
     plan.substeps = static_cast<int>(std::ceil(options.dt / target * (1.0 - 1e-9)));
     plan.substeps = std::max(plan.substeps, 2);

@@ -1,14 +1,20 @@
 #include "proctex/base/child_process.h"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
+
+extern char** environ;
 
 namespace proctex {
 namespace {
@@ -19,7 +25,8 @@ struct Pipe {
   int read = -1, write = -1;
   Pipe() {
     int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
+    // Close-on-exec: a program started at the same time from another thread does not keep them.
+    if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
     read = fds[0], write = fds[1];
   }
   ~Pipe() {
@@ -36,22 +43,6 @@ struct Pipe {
   }
 };
 
-[[noreturn]] void run_child(const std::function<void(int)>& body, Pipe& out, Pipe& err, int cpu_seconds) {
-  out.close_read();
-  err.close_read();
-  dup2(err.write, STDERR_FILENO);
-  for (int s : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGXCPU, SIGTRAP}) std::signal(s, SIG_DFL);
-  const rlimit cpu{static_cast<rlim_t>(cpu_seconds), static_cast<rlim_t>(cpu_seconds) + 1};
-  setrlimit(RLIMIT_CPU, &cpu);
-  int status = 0;
-  try {
-    body(out.write);
-  } catch (...) {
-    status = 3;
-  }
-  _exit(status);
-}
-
 }  // namespace
 
 bool write_all(int fd, const void* bytes, std::size_t size) {
@@ -66,22 +57,62 @@ bool write_all(int fd, const void* bytes, std::size_t size) {
   return true;
 }
 
-ChildOutcome run_in_child_process(const std::function<void(int fd)>& body, int cpu_seconds) {
-  Pipe out, err;
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start a process: ") + std::strerror(errno));
-  if (pid == 0) run_child(body, out, err, cpu_seconds);
+ChildOutcome run_program(const std::vector<std::string>& argv, std::string_view input, int cpu_seconds) {
+  if (argv.empty()) throw std::runtime_error("no program to run");
+  Pipe in, out, err;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, in.read, STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, out.write, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, err.write, STDERR_FILENO);
+  // Default handlers for every signal, so that nothing the caller ignores stays ignored.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t all;
+  sigfillset(&all);
+  posix_spawnattr_setsigdefault(&attributes, &all);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, &attributes, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) throw std::runtime_error("cannot run " + argv[0] + ": " + std::strerror(spawned));
+  // The CPU limit is set from here; the few instructions the child runs before it do not matter.
+  const rlimit cpu{static_cast<rlim_t>(cpu_seconds), static_cast<rlim_t>(cpu_seconds) + 1};
+  prlimit(pid, RLIMIT_CPU, &cpu, nullptr);
+  in.close_read();
   out.close_write();
   err.close_write();
+  // A child that exits before reading all its input must not kill this process with SIGPIPE:
+  // the signal is blocked in this thread while feeding, and a pending one consumed after.
+  sigset_t pipe_signal, previous;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_signal, &previous);
+  fcntl(in.write, F_SETFL, O_NONBLOCK);
 
-  // Both pipes are drained together, so that a child filling one is never blocked on it.
+  // stdin is fed while stdout and stderr are drained, so that no pipe ever blocks the child.
   ChildOutcome outcome;
-  pollfd fds[2] = {{out.read, POLLIN, 0}, {err.read, POLLIN, 0}};
+  std::size_t fed = 0;
+  if (input.empty()) in.close_write();
+  pollfd fds[3] = {{out.read, POLLIN, 0}, {err.read, POLLIN, 0}, {in.write, POLLOUT, 0}};
   char buffer[1 << 16];
   while (fds[0].fd >= 0 || fds[1].fd >= 0) {
-    if (poll(fds, 2, -1) < 0) {
+    if (in.write < 0) fds[2].fd = -1;
+    if (poll(fds, 3, -1) < 0) {
       if (errno == EINTR) continue;
       break;
+    }
+    if (fds[2].fd >= 0 && fds[2].revents != 0) {
+      const ssize_t n = (fds[2].revents & POLLOUT) ? ::write(in.write, input.data() + fed, std::min<std::size_t>(input.size() - fed, 1 << 16)) : -1;
+      if (n > 0) fed += static_cast<std::size_t>(n);
+      if ((n < 0 && errno != EINTR && errno != EAGAIN) || fed == input.size()) in.close_write();
     }
     for (int k = 0; k < 2; ++k) {
       if (fds[k].fd < 0 || fds[k].revents == 0) continue;
@@ -96,6 +127,11 @@ ChildOutcome run_in_child_process(const std::function<void(int fd)>& body, int c
       if (k == 1 && to.size() > 2 * kErrorTail) to.erase(0, to.size() - kErrorTail);
     }
   }
+  in.close_write();
+  const timespec now{0, 0};
+  while (sigtimedwait(&pipe_signal, nullptr, &now) == SIGPIPE) {
+  }
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   if (outcome.error_tail.size() > kErrorTail) outcome.error_tail.erase(0, outcome.error_tail.size() - kErrorTail);
 
   int status = 0;
@@ -110,7 +146,7 @@ ChildOutcome run_in_child_process(const std::function<void(int fd)>& body, int c
 std::string describe_failure(const ChildOutcome& outcome) {
   std::string words;
   if (outcome.exited) {
-    words = outcome.exit_status == 3 ? "it failed unexpectedly" : "it stopped with status " + std::to_string(outcome.exit_status);
+    words = "it stopped with status " + std::to_string(outcome.exit_status);
   } else if (outcome.signal == SIGXCPU) {
     words = "it ran past its CPU time limit";
   } else if (outcome.signal == SIGABRT) {

@@ -3,60 +3,53 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace proctex {
 namespace {
 
-TEST(ChildProcess, ReturnsWhatTheBodyWrote) {
-  // More than a pipe holds (64 KiB), with stderr written too: both are drained as they come.
+ChildOutcome shell(const std::string& script, std::string_view input = {}, int cpu_seconds = 10) {
+  return run_program({"/bin/sh", "-c", script}, input, cpu_seconds);
+}
+
+TEST(ChildProcess, FeedsStdinAndReturnsStdoutAndStderr) {
+  // More than a pipe holds (64 KiB) each way, with stderr written too: all are served together.
   const std::string big(1 << 20, 'x');
-  const ChildOutcome outcome = run_in_child_process(
-      [&](int fd) {
-        std::fprintf(stderr, "first line\nlast line\n");
-        write_all(fd, big.data(), big.size());
-      },
-      10);
+  const ChildOutcome outcome = shell("echo first line >&2; echo last line >&2; cat", big);
   EXPECT_TRUE(outcome.exited);
   EXPECT_EQ(outcome.exit_status, 0);
   EXPECT_EQ(outcome.output, big);
   EXPECT_EQ(outcome.error_tail, "first line\nlast line\n");
 }
 
-TEST(ChildProcess, AnAbortACrashAndAThrowEndOnlyTheChild) {
-  const ChildOutcome aborted = run_in_child_process(
-      [](int) {
-        std::fprintf(stderr, "ai_assert failure in Something.cpp(12): x != y\n");
-        std::abort();
-      },
-      10);
+TEST(ChildProcess, AChildThatStopsReadingEarlyDoesNotStopTheCaller) {
+  const ChildOutcome outcome = shell("exit 4", std::string(1 << 20, 'y'));
+  EXPECT_TRUE(outcome.exited);
+  EXPECT_EQ(outcome.exit_status, 4);
+  EXPECT_EQ(describe_failure(outcome), "it stopped with status 4");
+}
+
+TEST(ChildProcess, AnAbortAndACrashEndOnlyTheChild) {
+  const ChildOutcome aborted = shell("echo 'ai_assert failure in Something.cpp(12): x != y' >&2; kill -ABRT $$");
   EXPECT_FALSE(aborted.exited);
   EXPECT_EQ(aborted.signal, SIGABRT);
   EXPECT_EQ(describe_failure(aborted),
             "it aborted (an internal assertion failed): ai_assert failure in Something.cpp(12): x != y");
-
-  const ChildOutcome crashed = run_in_child_process([](int) { std::raise(SIGSEGV); }, 10);
+  const ChildOutcome crashed = shell("kill -SEGV $$");
   EXPECT_EQ(crashed.signal, SIGSEGV);
   EXPECT_EQ(describe_failure(crashed), "it crashed (SIGSEGV)");
-
-  const ChildOutcome threw = run_in_child_process([](int) { throw std::runtime_error("no"); }, 10);
-  EXPECT_TRUE(threw.exited);
-  EXPECT_EQ(threw.exit_status, 3);
 }
 
 TEST(ChildProcess, ALoopStopsAtTheCpuLimit) {
-  const ChildOutcome looped = run_in_child_process(
-      [](int) {
-        volatile unsigned long spin = 0;
-        for (;;) spin = spin + 1;
-      },
-      1);
+  const ChildOutcome looped = shell("while :; do :; done", {}, 1);
   EXPECT_FALSE(looped.exited);
   EXPECT_EQ(looped.signal, SIGXCPU);
   EXPECT_EQ(describe_failure(looped), "it ran past its CPU time limit");
+}
+
+TEST(ChildProcess, AProgramThatDoesNotExistIsAnError) {
+  EXPECT_THROW(run_program({"/nonexistent/program"}, {}, 1), std::runtime_error);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -661,6 +662,31 @@ TEST_F(MeshTest, CutAndCorruptedFilesOfEveryFormatAreErrors) {
     EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << name << ": " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
+}
+
+// The reader process standing in for Assimp failing: whatever it does, load_mesh reports it.
+TEST_F(MeshTest, AReaderThatAbortsCrashesOrAnswersNonsenseIsAnError) {
+  const fs::path file = write("fine.obj", kTetrahedronObj);
+  struct Case {
+    const char* script;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"echo 'ai_assert failure in TriangulateProcess.cpp(238): numOut != pMesh->mNumFaces' >&2; kill -ABRT $$",
+       "cannot read the mesh: Assimp failed on it: it aborted (an internal assertion failed): ai_assert failure in "
+       "TriangulateProcess.cpp(238): numOut != pMesh->mNumFaces"},
+      {"kill -SEGV $$", "cannot read the mesh: Assimp failed on it: it crashed (SIGSEGV)"},
+      {"printf 'PTXM garbage'", "cannot read the mesh: the mesh reader's answer was cut short or malformed"},
+  };
+  for (const Case& c : cases) {
+    const fs::path helper = write("helper.sh", std::string("#!/bin/sh\n") + c.script + "\n");
+    fs::permissions(helper, fs::perms::owner_all);
+    setenv("PROCTEX_MESH_IMPORT", helper.c_str(), 1);
+    const std::string message = load_error(file);
+    unsetenv("PROCTEX_MESH_IMPORT");
+    EXPECT_EQ(message, file.string() + ": " + c.message);
+  }
+  EXPECT_EQ(load_mesh(file).triangles.size(), 4u);  // the real reader again
 }
 
 TEST_F(MeshTest, FromMemoryLikeFromAFile) {

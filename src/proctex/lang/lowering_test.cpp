@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "proctex/ir/assembler.h"
@@ -217,7 +217,7 @@ TEST(Lowering, MatricesAndSwizzleWrites) {
   EXPECT_FALSE(p.code.empty());
 }
 
-TEST(Lowering, CompilesATypicalTextureQuickly) {
+TEST(Lowering, ATypicalTextureCompilesToLinearSize) {
   std::string source = "uniform vec3 A = vec3(0.2, 0.3, 0.4);\nvarying vec3 P;\n";
   for (int f = 0; f < 8; ++f)
     source += "float layer" + std::to_string(f) + "(vec3 p, float k) {\n  float s = 0.0;\n"
@@ -227,11 +227,12 @@ TEST(Lowering, CompilesATypicalTextureQuickly) {
   for (int f = 0; f < 8; ++f)
     source += "  c += A * layer" + std::to_string(f) + "(P, " + std::to_string(f + 1) + ".0);\n";
   source += "  gl_FragColor = vec4(mix(c, vec3(1.0), fbm(P)), 1.0);\n}\n";
-  const auto start = std::chrono::steady_clock::now();
   const CompileOutput out = compile(source, "t.ptl", testing::vm_constant_evaluator());
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(out.program.has_value()) << messages(out);
-  EXPECT_LT(ms, 10.0);
+  // Not timed (a timed test fails on a loaded machine or under the sanitizers): what keeps
+  // compiling fast is that inlining 8 functions with a loop each stays linear in size.
+  std::printf("typical texture: %zu instructions\n", out.program->code.size());
+  EXPECT_LT(out.program->code.size(), 1000u);
 }
 
 TEST(Lowering, OversizedProgramsAreAnError) {

@@ -13,7 +13,8 @@ set_target_properties(proctex-mesh-import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_library(proctex_mesh
   mesh_io.cpp
   normals.cpp
-  detail/off_reader.cpp)
+  detail/off_reader.cpp
+  detail/ply_header_check.cpp)
 add_library(proctex::mesh ALIAS proctex_mesh)
 target_link_libraries(proctex_mesh PUBLIC proctex::base proctex_options PRIVATE proctex_mesh_assimp)
 target_compile_definitions(proctex_mesh PRIVATE PROCTEX_MESH_IMPORT_HELPER="$<TARGET_FILE:proctex-mesh-import>")

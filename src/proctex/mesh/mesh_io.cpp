@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -19,6 +21,7 @@
 #include "proctex/mesh/detail/merged_mesh.h"
 #include "proctex/mesh/detail/mesh_message.h"
 #include "proctex/mesh/detail/off_reader.h"
+#include "proctex/mesh/detail/ply_header_check.h"
 #include "proctex/mesh/normals.h"
 
 #ifndef PROCTEX_MESH_IMPORT_HELPER
@@ -31,8 +34,9 @@ namespace {
 
 using detail::MergedMesh;
 
-// CPU seconds the importer may take: far more than any real mesh needs (a 100 MB PLY takes a few).
-constexpr int kImportCpuSeconds = 120;
+// CPU seconds the importer may take: 5 and 1 more per MiB, several times what real meshes need
+// (a 100 MiB PLY takes a few seconds); a hostile file Assimp spins on fails that soon.
+int import_cpu_seconds(std::uint64_t bytes) { return 5 + static_cast<int>(std::min<std::uint64_t>(bytes >> 20, 3600)); }
 
 UserError mesh_error(const fs::path& path, const std::string& what) {
   return UserError(path.string() + ": " + what);
@@ -65,14 +69,14 @@ std::string import_helper() {
 // Assimp runs in a process of its own (proctex-mesh-import): on hostile files it can abort
 // (ai_assert), crash or loop, which would take proctex down with it. What comes back is checked
 // again here (detail::receive).
-MergedMesh import_isolated(const fs::path& path, std::string_view memory) {
+MergedMesh import_isolated(const fs::path& path, std::string_view memory, std::uint64_t bytes) {
   const std::string helper = import_helper();
   const std::vector<std::string> argv = memory.data() == nullptr
                                             ? std::vector<std::string>{helper, path.string()}
                                             : std::vector<std::string>{helper, "--stdin", path.string()};
   ChildOutcome outcome;
   try {
-    outcome = run_program(argv, memory, kImportCpuSeconds);
+    outcome = run_program(argv, memory, import_cpu_seconds(bytes));
   } catch (const std::runtime_error& e) {
     throw mesh_error(path, std::string("cannot start the mesh reader: ") + e.what());
   }
@@ -92,9 +96,9 @@ bool is_off(const fs::path& path, std::string_view start) {
   return ext == ".off" || detail::looks_like_off(start);
 }
 
-std::string read_start(const fs::path& path) {
+std::string read_start(const fs::path& path, std::size_t size) {
   std::ifstream in(path, std::ios::binary);
-  std::string start(4096, '\0');
+  std::string start(size, '\0');
   in.read(start.data(), static_cast<std::streamsize>(start.size()));
   start.resize(static_cast<std::size_t>(in.gcount()));
   return start;
@@ -128,14 +132,19 @@ TriangleMesh finish(MergedMesh merged, const fs::path& path) {
 
 TriangleMesh load_mesh(const fs::path& path) {
   check_readable(path);
-  if (is_off(path, read_start(path))) return finish(detail::read_off(read_whole_file(path), path.string()), path);
-  return finish(import_isolated(path, std::string_view()), path);
+  const std::string start = read_start(path, detail::kPlyHeaderLimit);
+  if (is_off(path, start)) return finish(detail::read_off(read_whole_file(path), path.string()), path);
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(path, ec);
+  if (detail::looks_like_ply(start)) detail::check_ply_header(start, size, path.string());
+  return finish(import_isolated(path, std::string_view(), size), path);
 }
 
 TriangleMesh load_mesh_from_memory(std::string_view bytes, const fs::path& name) {
   if (bytes.empty()) throw mesh_error(name, "the file is empty");
   if (is_off(name, bytes.substr(0, 4096))) return finish(detail::read_off(bytes, name.string()), name);
-  return finish(import_isolated(name, bytes), name);  // bytes.data() is not null: read from memory
+  if (detail::looks_like_ply(bytes)) detail::check_ply_header(bytes.substr(0, detail::kPlyHeaderLimit), bytes.size(), name.string());
+  return finish(import_isolated(name, bytes, bytes.size()), name);  // bytes.data() is not null: read from memory
 }
 
 }  // namespace proctex::mesh

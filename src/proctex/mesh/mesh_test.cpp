@@ -689,6 +689,32 @@ TEST_F(MeshTest, AReaderThatAbortsCrashesOrAnswersNonsenseIsAnError) {
   EXPECT_EQ(load_mesh(file).triangles.size(), 4u);  // the real reader again
 }
 
+// Assimp's PLY reader spun for minutes on a malformed header (the mesh fuzzer's finding): the
+// header is checked line by line first.
+TEST_F(MeshTest, MalformedPlyHeadersAreErrorsWithTheLine) {
+  const std::string good = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_EQ(load_mesh(write("good.ply", good)).triangles.size(), 1u);
+  auto error_for = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return load_error(write("bad.ply", text));
+  };
+  const std::string bad = (dir_ / "bad.ply").string();
+  EXPECT_EQ(error_for("format ascii 1.0", "format binary_little_endian 1.0,"),
+            bad + ": line 2: expected 'format ascii|binary_little_endian|binary_big_endian 1.0', found "
+                  "'format binary_little_endian 1.0,'");
+  EXPECT_EQ(error_for("element vertex 3", "eleMent vertex 3"), bad + ": line 3: unexpected header line 'eleMent vertex 3'");
+  EXPECT_EQ(error_for("property float y", "property flaot y"),
+            bad + ": line 5: expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME' with PLY's types, "
+                  "found 'property flaot y'");
+  EXPECT_EQ(error_for("element vertex 3", "element vertex 3000000000"),
+            bad + ": the PLY header's elements need at least 18000000002 bytes, the file has 26 after its header");
+  EXPECT_EQ(error_for("end_header\n", ""), bad + ": line 9: unexpected header line '0 0 0'");
+  EXPECT_EQ(load_error(write("bad.ply", "ply\nformat ascii 1.0\n")), bad + ": the PLY header has no end_header line");
+}
+
 TEST_F(MeshTest, FromMemoryLikeFromAFile) {
   const TriangleMesh mesh = load_mesh_from_memory(kTetrahedronObj, "tetra.obj");
   EXPECT_EQ(mesh.triangles.size(), 4u);

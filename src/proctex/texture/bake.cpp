@@ -78,7 +78,8 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
   const std::size_t sample_height = height * n;
   // One work unit is two pixel rows: 2n sample rows, n rows of quads, for any n.
   const std::size_t units = (height + 1) / 2;
-  const auto [x0, y0, x1, y1] = options.region;
+  // Plain names, not a structured binding: clang 14 (the fuzz preset's) cannot capture those.
+  const float x0 = options.region[0], y0 = options.region[1], x1 = options.region[2], y1 = options.region[3];
   const QuadLayout layout(sample_width, n, x0, x1);
   const std::size_t lanes = layout.lanes;
   if (image.width != options.width || image.height != options.height || image.channels != 4)

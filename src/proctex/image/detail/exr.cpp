@@ -17,6 +17,7 @@
 
 #include "proctex/base/error.h"
 #include "proctex/base/parallel.h"
+#include "proctex/image/detail/read_limits.h"
 
 namespace proctex::image::detail {
 namespace fs = std::filesystem;
@@ -105,7 +106,7 @@ Image read_exr(const fs::path& path) {
               [](const std::string& a, const std::string& b) { return read_order(a) < read_order(b); });
     if (width <= 0 || height <= 0 || names.empty())
       throw UserError(path.string() + ": image is empty");
-    if (width * height * static_cast<long long>(names.size()) > (1ll << 30))
+    if (!readable_size(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), names.size()))
       throw UserError(path.string() + ": cannot read image: it is too large (" +
                       std::to_string(width) + "x" + std::to_string(height) + ")");
     Image image(static_cast<int>(width), static_cast<int>(height), static_cast<int>(names.size()));

@@ -5,6 +5,7 @@
 #include <exception>
 #include <string>
 
+#include "proctex/image/detail/read_limits.h"
 #include "proctex/image/detail/oiio_reader.h"
 
 namespace {
@@ -35,6 +36,11 @@ extern "C" __attribute__((visibility("default"))) bool proctex_oiio_read(
     }
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
       set_error(error, error_size, "image is empty");
+      return false;
+    }
+    if (!proctex::image::detail::readable_size(spec.width, spec.height, spec.nchannels)) {
+      set_error(error, error_size, ("the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " with " +
+                                    std::to_string(spec.nchannels) + " channels, too large to read").c_str());
       return false;
     }
     *image = proctex::image::Image(spec.width, spec.height, spec.nchannels);

@@ -10,6 +10,7 @@
 
 #include "proctex/base/error.h"
 #include "proctex/image/detail/png_encode.h"
+#include "proctex/image/detail/read_limits.h"
 
 namespace proctex::image::detail {
 namespace fs = std::filesystem;
@@ -49,8 +50,6 @@ struct Decoded {
   std::vector<png_bytep> rows;
 };
 
-// Largest image read, in samples: 2^30 (4 GiB of floats), far beyond any texture.
-constexpr std::size_t kMaxSamples = std::size_t{1} << 30;
 
 bool decode(std::FILE* file, Decoded& out, PngError& error) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
@@ -77,8 +76,7 @@ bool decode(std::FILE* file, Decoded& out, PngError& error) {
   out.height = png_get_image_height(png, info);
   out.channels = png_get_channels(png, info);
   out.depth = png_get_bit_depth(png, info);
-  const std::size_t samples = std::size_t{out.width} * out.height * static_cast<std::size_t>(out.channels);
-  if (samples == 0 || samples > kMaxSamples) {
+  if (!readable_size(out.width, out.height, static_cast<std::uint64_t>(out.channels))) {
     std::snprintf(error.message, sizeof error.message, "the image is %ux%u, too large to read",
                   out.width, out.height);
     png_destroy_read_struct(&png, &info, nullptr);

@@ -48,7 +48,9 @@ PROCTEX_KERNEL Simplex4Group simplex4_split(const __m512 (&p)[4]) {
     int j = 0;
     for (int b = 0; b < 4; ++b) {
       if (b == a) continue;
-      before[j++] = _mm512_cmp_ps_mask(s.x0[b], s.x0[a], b < a ? _CMP_GE_OQ : _CMP_GT_OQ);
+      // The predicate must be a constant expression for clang: one call per predicate.
+      before[j++] = b < a ? _mm512_cmp_ps_mask(s.x0[b], s.x0[a], _CMP_GE_OQ)
+                          : _mm512_cmp_ps_mask(s.x0[b], s.x0[a], _CMP_GT_OQ);
     }
     const __mmask16 any = before[0] | before[1] | before[2];
     const __mmask16 two = (before[0] & before[1]) | (before[0] & before[2]) | (before[1] & before[2]);

@@ -21,6 +21,18 @@ namespace {
 
 constexpr std::size_t kErrorTail = 2048;
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 struct Pipe {
   int read = -1, write = -1;
   Pipe() {
@@ -57,7 +69,8 @@ bool write_all(int fd, const void* bytes, std::size_t size) {
   return true;
 }
 
-ChildOutcome run_program(const std::vector<std::string>& argv, std::string_view input, int cpu_seconds) {
+ChildOutcome run_program(const std::vector<std::string>& argv, std::string_view input, int cpu_seconds,
+                         std::uint64_t address_space) {
   if (argv.empty()) throw std::runtime_error("no program to run");
   Pipe in, out, err;
   posix_spawn_file_actions_t actions;
@@ -86,6 +99,10 @@ ChildOutcome run_program(const std::vector<std::string>& argv, std::string_view 
   // The CPU limit is set from here; the few instructions the child runs before it do not matter.
   const rlimit cpu{static_cast<rlim_t>(cpu_seconds), static_cast<rlim_t>(cpu_seconds) + 1};
   prlimit(pid, RLIMIT_CPU, &cpu, nullptr);
+  if (address_space > 0 && !kSanitized) {
+    const rlimit memory{static_cast<rlim_t>(address_space), static_cast<rlim_t>(address_space)};
+    prlimit(pid, RLIMIT_AS, &memory, nullptr);
+  }
   in.close_read();
   out.close_write();
   err.close_write();

@@ -4,6 +4,7 @@
 // down only that process, and the caller turns what happened into a clear error. The program is
 // started afresh (posix_spawn, not a bare fork), so it inherits no locks, threads or signal
 // handlers of the caller: a fork of a multithreaded process can deadlock in the child's malloc.
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,9 +19,12 @@ struct ChildOutcome {
   int signal = 0;          // when killed: the signal (SIGABRT for an assertion, SIGXCPU past the limit)
 };
 
-// Runs argv[0] (a path) with `argv`, `input` on its stdin, at most `cpu_seconds` of CPU time,
-// and waits for it. Throws std::runtime_error when it cannot be started.
-ChildOutcome run_program(const std::vector<std::string>& argv, std::string_view input, int cpu_seconds);
+// Runs argv[0] (a path) with `argv`, `input` on its stdin, at most `cpu_seconds` of CPU time and
+// `address_space` bytes of memory (0: no limit; the limit is not set in sanitizer builds, whose
+// shadow memory needs terabytes of address space), and waits for it. Throws std::runtime_error
+// when it cannot be started.
+ChildOutcome run_program(const std::vector<std::string>& argv, std::string_view input, int cpu_seconds,
+                         std::uint64_t address_space = 0);
 
 // Writes all of `bytes` to fd; false when the pipe is gone.
 bool write_all(int fd, const void* bytes, std::size_t size);

@@ -48,6 +48,23 @@ TEST(ChildProcess, ALoopStopsAtTheCpuLimit) {
   EXPECT_EQ(describe_failure(looped), "it ran past its CPU time limit");
 }
 
+TEST(ChildProcess, AnAddressSpaceLimitStopsAHugeAllocation) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "sanitizer builds set no address-space limit";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "sanitizer builds set no address-space limit";
+#endif
+#endif
+  // 1 GiB asked for under a 256 MiB limit fails; 1 MiB does not.
+  const ChildOutcome outcome = run_program({"/usr/bin/python3", "-c", "x = bytearray(1 << 30)"}, {}, 10, 256u << 20);
+  EXPECT_TRUE(outcome.exited);
+  EXPECT_NE(outcome.exit_status, 0);
+  EXPECT_NE(outcome.error_tail.find("MemoryError"), std::string::npos) << outcome.error_tail;
+  const ChildOutcome small = run_program({"/usr/bin/python3", "-c", "x = bytearray(1 << 20)"}, {}, 10, 256u << 20);
+  EXPECT_EQ(small.exit_status, 0) << small.error_tail;
+}
+
 TEST(ChildProcess, AProgramThatDoesNotExistIsAnError) {
   EXPECT_THROW(run_program({"/nonexistent/program"}, {}, 1), std::runtime_error);
 }

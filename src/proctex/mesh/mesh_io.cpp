@@ -76,7 +76,9 @@ MergedMesh import_isolated(const fs::path& path, std::string_view memory, std::u
                                             : std::vector<std::string>{helper, "--stdin", path.string()};
   ChildOutcome outcome;
   try {
-    outcome = run_program(argv, memory, import_cpu_seconds(bytes));
+    // 8 GiB and 64 bytes per byte of file: a header claiming absurd counts fails, not the machine.
+    const std::uint64_t address_space = (std::uint64_t{8} << 30) + 64 * bytes;
+    outcome = run_program(argv, memory, import_cpu_seconds(bytes), address_space);
   } catch (const std::runtime_error& e) {
     throw mesh_error(path, std::string("cannot start the mesh reader: ") + e.what());
   }

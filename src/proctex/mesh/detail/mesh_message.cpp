@@ -1,5 +1,6 @@
 #include "proctex/mesh/detail/mesh_message.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -75,6 +76,8 @@ std::optional<std::variant<MergedMesh, std::string>> receive(std::string_view by
   for (const auto& t : m.triangles)
     for (std::uint32_t v : t)
       if (v >= header.vertices) return std::nullopt;
+  for (const Vec3f& p : m.positions)
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return std::nullopt;
   return merged;
 }
 

@@ -3,6 +3,8 @@ add_executable(proctex
   huge_page_allocation.cpp
   bake_command.cpp
   check_command.cpp
+  glsl_command.cpp
+  glsl_json.cpp
   info_command.cpp
   ir_command.cpp
   noise_command.cpp
@@ -24,6 +26,6 @@ add_executable(proctex
   synth_surface.cpp
   synth_score_command.cpp
   texture_loading.cpp)
-target_link_libraries(proctex PRIVATE proctex::render proctex::rd proctex::synth proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
+target_link_libraries(proctex PRIVATE proctex::glsl proctex::render proctex::rd proctex::synth proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
   CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus proctex_options)
 target_include_directories(proctex PRIVATE ${PROJECT_SOURCE_DIR})

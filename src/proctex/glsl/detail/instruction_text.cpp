@@ -1,0 +1,179 @@
+#include "proctex/glsl/detail/instruction_text.h"
+
+#include <string_view>
+
+#include "proctex/glsl/detail/glsl_text.h"
+#include "proctex/glsl/detail/vm_helpers.h"
+#include "proctex/glsl/emitter.h"
+#include "proctex/glsl/noise_glsl.h"
+
+namespace proctex::glsl::detail {
+
+namespace {
+
+std::string r(ir::Reg reg) { return reg_name(reg); }
+
+std::string vec_type(int n, bool integer) {
+  if (n == 1) return integer ? "int" : "float";
+  return std::string(integer ? "ivec" : "vec") + std::to_string(n);
+}
+
+// GLSL's spelling of the ops that are an operator or a built-in function with the VM's meaning.
+struct Spelling {
+  ir::Op op;
+  std::string_view text;  // an infix operator, or a function name
+  bool infix;
+};
+
+constexpr Spelling kSpellings[] = {
+    {ir::Op::FAdd, "+", true},   {ir::Op::FSub, "-", true},   {ir::Op::FMul, "*", true},
+    {ir::Op::FDiv, "/", true},   {ir::Op::IAdd, "+", true},   {ir::Op::ISub, "-", true},
+    {ir::Op::IMul, "*", true},   {ir::Op::IAnd, "&", true},   {ir::Op::IOr, "|", true},
+    {ir::Op::IXor, "^", true},   {ir::Op::FEq, "==", true},   {ir::Op::FNe, "!=", true},
+    {ir::Op::FLt, "<", true},    {ir::Op::FLe, "<=", true},   {ir::Op::FGt, ">", true},
+    {ir::Op::FGe, ">=", true},   {ir::Op::IEq, "==", true},   {ir::Op::INe, "!=", true},
+    {ir::Op::ILt, "<", true},    {ir::Op::ILe, "<=", true},   {ir::Op::IGt, ">", true},
+    {ir::Op::IGe, ">=", true},   {ir::Op::BAnd, "&&", true},  {ir::Op::BOr, "||", true},
+    {ir::Op::BXor, "!=", true},  {ir::Op::BEq, "==", true},
+    {ir::Op::FMod, "mod", false},  // x - y floor(x / y), as the VM
+    {ir::Op::FMin, "min", false},  {ir::Op::FMax, "max", false},   {ir::Op::FAbs, "abs", false},
+    {ir::Op::FSign, "sign", false}, {ir::Op::Floor, "floor", false}, {ir::Op::Ceil, "ceil", false},
+    {ir::Op::Fract, "fract", false}, {ir::Op::Trunc, "trunc", false},
+    {ir::Op::RoundEven, "roundEven", false}, {ir::Op::Sqrt, "sqrt", false},
+    {ir::Op::InvSqrt, "inversesqrt", false}, {ir::Op::Exp, "exp", false},
+    {ir::Op::Exp2, "exp2", false}, {ir::Op::Log, "log", false},   {ir::Op::Log2, "log2", false},
+    {ir::Op::Sin, "sin", false},   {ir::Op::Cos, "cos", false},   {ir::Op::Tan, "tan", false},
+    {ir::Op::Asin, "asin", false}, {ir::Op::Acos, "acos", false}, {ir::Op::Atan, "atan", false},
+    {ir::Op::Atan2, "atan", false}, {ir::Op::Sinh, "sinh", false}, {ir::Op::Cosh, "cosh", false},
+    {ir::Op::Tanh, "tanh", false}, {ir::Op::Asinh, "asinh", false},
+    {ir::Op::Acosh, "acosh", false}, {ir::Op::Atanh, "atanh", false},
+    {ir::Op::Mix, "mix", false},  // x (1 - a) + y a, as the VM
+    {ir::Op::IsNan, "isnan", false}, {ir::Op::IsInf, "isinf", false},
+    {ir::Op::IMin, "min", false},  {ir::Op::IMax, "max", false},  {ir::Op::ISign, "sign", false},
+    {ir::Op::FBits, "floatBitsToInt", false}, {ir::Op::BitsF, "intBitsToFloat", false},
+    {ir::Op::IToF, "float", false}, {ir::Op::BToF, "float", false}, {ir::Op::BToI, "int", false},
+    {ir::Op::DFdx, "dFdx", false}, {ir::Op::DFdy, "dFdy", false},
+};
+
+const Spelling* spelling(ir::Op op) {
+  for (const Spelling& s : kSpellings)
+    if (s.op == op) return &s;
+  return nullptr;
+}
+
+std::string call(std::string_view function, const std::vector<ir::Reg>& src) {
+  std::string text = std::string(function) + "(";
+  for (std::size_t i = 0; i < src.size(); ++i) text += (i ? ", " : "") + r(src[i]);
+  return text + ")";
+}
+
+}  // namespace
+
+InstructionWriter::InstructionWriter(const ir::Program& program, std::uint64_t max_iterations)
+    : program_(program), max_iterations_(max_iterations), constant_(program.regs.size()) {
+  std::vector<int> writes(program.regs.size(), 0);
+  for (const ir::Instruction& in : program.code)
+    for (ir::Reg d : in.dst) ++writes[d];
+  for (const ir::Instruction& in : program.code)
+    if (in.op == ir::Op::Const && writes[in.dst[0]] == 1) constant_[in.dst[0]] = in.imm;
+}
+
+std::string InstructionWriter::expression(const ir::Instruction& in, Library& library) const {
+  const auto& s = in.src;
+  switch (in.op) {
+    case ir::Op::Mov: return r(s[0]);
+    case ir::Op::Sel: return r(s[0]) + " ? " + r(s[1]) + " : " + r(s[2]);
+    case ir::Op::Const: return constant_text(program_.regs[in.dst[0]].type, in.imm);
+    case ir::Op::FNeg:
+    case ir::Op::INeg: return "-" + r(s[0]);
+    case ir::Op::INot: return "~" + r(s[0]);
+    case ir::Op::BNot: return "!" + r(s[0]);
+    case ir::Op::BAndNot: return r(s[0]) + " && !" + r(s[1]);
+    case ir::Op::IShl: return r(s[0]) + " << (" + r(s[1]) + " & 31)";
+    case ir::Op::IShr: return r(s[0]) + " >> (" + r(s[1]) + " & 31)";  // sign-extending in GLSL
+    case ir::Op::FToB: return r(s[0]) + " != 0.0";
+    case ir::Op::IToB: return r(s[0]) + " != 0";
+    default: break;
+  }
+  const std::string helper = vm_helper(in.op, library);
+  if (!helper.empty()) return call(helper, s);
+  const Spelling* sp = spelling(in.op);
+  if (!sp)
+    throw GlslError(in.loc, "internal error: no GLSL for the IR op '" +
+                                std::string(ir::op_info(in.op).name) + "'");
+  if (sp->infix) return r(s[0]) + " " + std::string(sp->text) + " " + r(s[1]);
+  return call(sp->text, s);
+}
+
+std::vector<std::string> InstructionWriter::statements(const ir::Instruction& in, Library& library) const {
+  switch (in.op) {
+    case ir::Op::Noise: return noise(in, library);
+    case ir::Op::Spline: return spline(in, library);
+    case ir::Op::LoopBegin: return {"ptl_ticks" + std::to_string(in.imm) + " = 0;"};
+    case ir::Op::LoopTick: {
+      // The VM fails once the counter passes the budget; a shader cannot fail, so the pixel
+      // shows the budget colour and every enclosing loop stops at its next tick.
+      const std::string k = std::to_string(in.imm);
+      return {"if (ptl_over_budget || ++ptl_ticks" + k + " > " + std::to_string(max_iterations_) +
+              ") { ptl_over_budget = true; break; }"};
+    }
+    default: return {r(in.dst[0]) + " = " + expression(in, library) + ";"};
+  }
+}
+
+std::vector<std::string> InstructionWriter::noise(const ir::Instruction& in, Library& library) const {
+  const ir::NoiseSite& site = program_.noise_sites.at(in.imm);
+  const int d = site.dims;
+  const ir::Reg seed_reg = in.src[d + static_cast<int>(ir::NoiseConfig::Seed)];
+  if (!constant_[seed_reg])
+    throw GlslError(in.loc, "a noise seed that is not a constant cannot run on the GPU (the shader "
+                            "holds each seed's permutation as a table): write the seed as a number");
+  std::string function;
+  try {
+    function = add_noise_function(site, *constant_[seed_reg], library);
+  } catch (const GlslError&) {
+    throw;
+  } catch (const UserError& e) {
+    throw GlslError(in.loc, e.what());
+  }
+  auto vec_of = [&](int first, bool integer) {
+    std::string text = vec_type(d, integer) + "(";
+    for (int a = 0; a < d; ++a) text += (a ? ", " : "") + r(in.src[first + a]);
+    return text + ")";
+  };
+  std::string args = vec_of(0, false);
+  for (int c = 1; c < ir::kNoiseConfigCount; ++c) args += ", " + r(in.src[d + c]);
+  args += ", " + (site.periodic ? vec_of(d + ir::kNoiseConfigCount, true) : vec_type(d, true) + "(0)");
+  std::vector<std::string> out;
+  out.push_back("{");
+  out.push_back("  " + vec_type(d, false) + " g;");
+  out.push_back("  " + r(in.dst[0]) + " = " + function + "(" + args + ", g);");
+  if (site.gradient)
+    for (int a = 0; a < d; ++a)
+      out.push_back("  " + r(in.dst[1 + a]) + " = g" + (d == 1 ? "" : std::string(".") + "xyzw"[a]) + ";");
+  out.push_back("}");
+  return out;
+}
+
+std::vector<std::string> InstructionWriter::spline(const ir::Instruction& in, Library& library) const {
+  add_spline_helpers(library);
+  const std::size_t k = in.imm;
+  const std::size_t knots = (in.src.size() - 1) / k;
+  const std::string n = std::to_string(knots);
+  std::vector<std::string> out;
+  out.push_back("{");
+  out.push_back("  float t;");
+  out.push_back("  int s = ptl_spline_span(" + r(in.src[0]) + ", " + n + ", t);");
+  for (std::size_t c = 0; c < k; ++c) {
+    std::string knot_list;
+    for (std::size_t j = 0; j < knots; ++j) knot_list += (j ? ", " : "") + r(in.src[1 + j * k + c]);
+    const std::string array = "k" + std::to_string(c);
+    out.push_back("  float " + array + "[" + n + "] = float[" + n + "](" + knot_list + ");");
+    out.push_back("  " + r(in.dst[c]) + " = ptl_catmull_rom(t, " + array + "[s], " + array + "[s + 1], " +
+                  array + "[s + 2], " + array + "[s + 3]);");
+  }
+  out.push_back("}");
+  return out;
+}
+
+}  // namespace proctex::glsl::detail

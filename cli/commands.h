@@ -12,6 +12,7 @@ void add_bake_command(CLI::App& app);
 void add_run_ir_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_glsl_command(CLI::App& app);
+void add_serve_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_ir_command(CLI::App& app);
 void add_rd_command(CLI::App& app);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   proctex::cli::add_run_ir_command(app);
   proctex::cli::add_check_command(app);
   proctex::cli::add_glsl_command(app);
+  proctex::cli::add_serve_command(app);
   proctex::cli::add_info_command(app);
   proctex::cli::add_ir_command(app);
   proctex::cli::add_rd_command(app);

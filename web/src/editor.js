@@ -1,0 +1,167 @@
+// The live editor: CodeMirror 6 on the left; as the text changes (debounced) the server
+// compiles it (POST /api/compile), errors become inline markers at their line and column, and
+// the GLSL runs in the WebGL2 preview with a widget per uniform. Render and Bake ask the server
+// for the CPU's pictures of the same texture and values.
+import { EditorView, basicSetup } from 'codemirror';
+import { cpp } from '@codemirror/lang-cpp';
+import { setDiagnostics } from '@codemirror/lint';
+import { Preview } from './preview.js';
+import { buildWidgets } from './uniform_widgets.js';
+
+const NEW_TEXTURE = `// A new texture: edit me.
+uniform float Frequency = 6.0;  // range 1..20
+uniform vec3 Warm = vec3(0.9, 0.5, 0.2);
+uniform vec3 Cool = vec3(0.1, 0.2, 0.5);
+varying vec3 P;
+
+void main() {
+    float n = fbm(P * Frequency);
+    gl_FragColor = vec4(mix(Cool, Warm, 0.5 + 0.5 * n), 1.0);
+}
+`;
+
+const $ = (id) => document.getElementById(id);
+const status = $('status');
+const preview = new Preview($('preview'));
+let values = {};
+let uniforms = [];
+let uniformKey = '';
+let compiled = 0;  // how many compile answers have arrived (for tests)
+let current = '';  // the path of the open texture under --root
+
+function say(text, error = false) {
+  status.textContent = text;
+  status.className = error ? 'error' : '';
+}
+
+async function api(path, body, type = 'application/json') {
+  const response = await fetch(path, { method: 'POST', headers: { 'Content-Type': type }, body });
+  if (!response.ok) {
+    let message = response.statusText;
+    try { message = (await response.json()).error; } catch { /* not JSON */ }
+    throw new Error(message);
+  }
+  return response;
+}
+
+function toDiagnostics(doc, list) {
+  return list.map((d) => {
+    const line = doc.line(Math.min(Math.max(d.line, 1), doc.lines));
+    const from = Math.min(line.from + Math.max(d.column - 1, 0), line.to);
+    const to = Math.max(Math.min(line.from + Math.max(d.end_column - 1, 0), line.to), from);
+    return { from, to: to === from ? Math.min(from + 1, line.to) : to, severity: d.severity === 'note' ? 'info' : d.severity, message: d.message };
+  });
+}
+
+async function compileNow() {
+  const source = view.state.doc.toString();
+  let result;
+  try {
+    result = await (await api('/api/compile', source, 'text/plain')).json();
+  } catch (e) {
+    say(`compile request failed: ${e.message}`, true);
+    return;
+  }
+  if (source !== view.state.doc.toString()) return;  // a newer edit will compile again
+  view.dispatch(setDiagnostics(view.state, toDiagnostics(view.state.doc, result.diagnostics)));
+  const errors = result.diagnostics.filter((d) => d.severity === 'error');
+  if (!result.glsl) {
+    say(`${errors.length} error${errors.length === 1 ? '' : 's'}: ${errors[0]?.message ?? ''}`, true);
+  } else {
+    try {
+      const key = JSON.stringify(result.uniforms.map((u) => [u.name, u.type, u.range]));
+      uniforms = result.uniforms;
+      if (key !== uniformKey) {
+        uniformKey = key;
+        buildWidgets($('uniforms'), uniforms, values, (name, value) => { values[name] = value; preview.setValue(name, value); });
+      }
+      preview.values = values;
+      preview.setShader(result.glsl, uniforms, result.reads_time);
+      say('ok');
+    } catch (e) {
+      say(`the browser could not compile the GLSL: ${e.message}`, true);
+    }
+  }
+  compiled += 1;
+  document.body.dataset.compiled = String(compiled);
+}
+
+let timer = 0;
+const view = new EditorView({
+  doc: NEW_TEXTURE,
+  parent: $('editor'),
+  extensions: [basicSetup, cpp(), EditorView.updateListener.of((u) => {
+    if (!u.docChanged) return;
+    clearTimeout(timer);
+    timer = setTimeout(compileNow, 250);
+  })],
+});
+
+function cpuRequest(extra) {
+  const sent = {};
+  for (const u of uniforms) sent[u.name] = values[u.name] ?? u.default;
+  return JSON.stringify({ source: view.state.doc.toString(), uniforms: sent, ...extra });
+}
+
+$('shape').addEventListener('change', () => preview.setShape($('shape').value));
+$('render').addEventListener('click', async () => {
+  say('rendering on the CPU...');
+  try {
+    const blob = await (await api('/api/render', cpuRequest({ object: $('shape').value, width: 384, height: 384 }))).blob();
+    $('cpu').src = URL.createObjectURL(blob);
+    say('rendered');
+  } catch (e) {
+    say(`render failed: ${e.message}`, true);
+  }
+});
+$('bake').addEventListener('click', async () => {
+  say('baking...');
+  try {
+    const blob = await (await api('/api/bake', cpuRequest({ width: 512, height: 512 }))).blob();
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(blob);
+    link.download = (current.split('/').pop() || 'texture.ptl').replace(/\.ptl$/, '') + '.png';
+    link.click();
+    say('baked');
+  } catch (e) {
+    say(`bake failed: ${e.message}`, true);
+  }
+});
+$('save').addEventListener('click', async () => {
+  const path = current || prompt('Save as (a .ptl path under the served directory):', 'texture.ptl');
+  if (!path) return;
+  try {
+    await api('/api/save', JSON.stringify({ path, source: view.state.doc.toString() }));
+    current = path;
+    say(`saved ${path}`);
+  } catch (e) {
+    say(`save failed: ${e.message}`, true);
+  }
+});
+
+async function open(path) {
+  const response = await fetch(`/api/texture?path=${encodeURIComponent(path)}`);
+  if (!response.ok) return say(`cannot open ${path}`, true);
+  current = path;
+  values = {};
+  uniformKey = '';
+  view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: await response.text() } });
+}
+
+$('textures').addEventListener('change', () => {
+  const path = $('textures').value;
+  if (path) open(path);
+  else { current = ''; view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: NEW_TEXTURE } }); }
+});
+
+(async () => {
+  try {
+    const list = await (await fetch('/api/textures')).json();
+    for (const t of list) $('textures').append(new Option(t.path, t.path));
+  } catch { /* the list stays empty */ }
+  const wanted = new URLSearchParams(location.search).get('texture');
+  if (wanted) { $('textures').value = wanted; await open(wanted); } else compileNow();
+})();
+
+// For the browser tests and the curious: the editor's parts.
+window.proctexEditor = { view, preview, get values() { return values; } };

@@ -1,0 +1,143 @@
+// The WebGL2 preview: the texture's fragment shader (proctex glsl --target webgl2) on a plane,
+// sphere or torus. The vertex shader supplies the varyings of glsl/emitter.h in object space:
+// P and Pref the position, N the normal, uv the surface parameters, I the view direction. The
+// plane is the unit square seen straight on, exactly as `proctex bake` shades it.
+import { meshFor } from './shapes.js';
+
+const VERTEX = `#version 300 es
+in vec3 position; in vec3 normal; in vec2 texcoord;
+uniform mat4 view_projection; uniform mat4 model;
+out vec3 P; out vec3 N; out vec2 uv; out vec3 Pref; out vec3 I; out vec4 C; out vec4 Cd;
+void main() {
+  P = position; Pref = position; N = normal; uv = texcoord;
+  vec4 world = model * vec4(position, 1.0);
+  I = normalize(world.xyz - vec3(0.0, 0.0, 3.2));
+  C = vec4(0.0); Cd = vec4(1.0);
+  gl_Position = view_projection * world;
+}`;
+
+function compile(gl, type, text) {
+  const shader = gl.createShader(type);
+  gl.shaderSource(shader, text);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+    const log = gl.getShaderInfoLog(shader);
+    gl.deleteShader(shader);
+    throw new Error(log);
+  }
+  return shader;
+}
+
+function perspective(aspect) {
+  const f = 1 / Math.tan(0.5 * 0.7), near = 0.1, far = 20;
+  return [f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, (2 * far * near) / (near - far), 0];
+}
+
+function multiply(a, b) {
+  const out = new Array(16).fill(0);
+  for (let c = 0; c < 4; ++c) for (let r = 0; r < 4; ++r) for (let k = 0; k < 4; ++k) out[4 * c + r] += a[4 * k + r] * b[4 * c + k];
+  return out;
+}
+
+function rotation(angle, tilt) {
+  const c = Math.cos(angle), s = Math.sin(angle), ct = Math.cos(tilt), st = Math.sin(tilt);
+  const spin = [c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1];
+  const lean = [1, 0, 0, 0, 0, ct, st, 0, 0, -st, ct, 0, 0, 0, 0, 1];
+  return multiply(lean, spin);
+}
+
+export class Preview {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false });
+    this.program = null;
+    this.shape = 'plane';
+    this.values = {};
+    this.uniforms = [];
+    this.animated = false;
+    this.start = performance.now();
+    this.meshes = {};
+    this.lost = false;
+    canvas.addEventListener('webglcontextlost', (e) => { e.preventDefault(); this.lost = true; });
+  }
+
+  // Replaces the fragment shader; throws with the driver's log when it does not compile.
+  setShader(fragment, uniforms, readsTime) {
+    const gl = this.gl;
+    const program = gl.createProgram();
+    gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, VERTEX));
+    gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, fragment));
+    ['position', 'normal', 'texcoord'].forEach((name, index) => gl.bindAttribLocation(program, index, name));
+    gl.linkProgram(program);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
+    if (this.program) gl.deleteProgram(this.program);
+    this.program = program;
+    this.uniforms = uniforms;
+    this.animated = readsTime;
+    this.draw();
+  }
+
+  setShape(shape) { this.shape = shape; this.draw(); }
+  setValue(name, value) { this.values[name] = value; this.draw(); }
+
+  mesh(shape) {
+    if (!this.meshes[shape]) {
+      const gl = this.gl, m = meshFor(shape);
+      const vao = gl.createVertexArray();
+      gl.bindVertexArray(vao);
+      const buffer = (data, target = gl.ARRAY_BUFFER) => {
+        const b = gl.createBuffer();
+        gl.bindBuffer(target, b);
+        gl.bufferData(target, data, gl.STATIC_DRAW);
+      };
+      buffer(m.vertices);
+      const stride = 8 * 4;
+      [['position', 3, 0], ['normal', 3, 12], ['texcoord', 2, 24]].forEach(([, size, offset], index) => {
+        gl.enableVertexAttribArray(index);
+        gl.vertexAttribPointer(index, size, gl.FLOAT, false, stride, offset);
+      });
+      buffer(m.indices, gl.ELEMENT_ARRAY_BUFFER);
+      this.meshes[shape] = { vao, count: m.indices.length };
+    }
+    return this.meshes[shape];
+  }
+
+  setUniform(program, info, value) {
+    const gl = this.gl, loc = gl.getUniformLocation(program, info.name);
+    if (loc === null) return;
+    const v = Array.isArray(value) ? value.map(Number) : [Number(value)];
+    const t = info.type;
+    if (t === 'float') gl.uniform1fv(loc, v);
+    else if (/^vec[234]$/.test(t)) gl[`uniform${t[3]}fv`](loc, v);
+    else if (t === 'int' || t === 'bool') gl.uniform1iv(loc, v.map(Math.round));
+    else if (/^[ib]vec[234]$/.test(t)) gl[`uniform${t[4]}iv`](loc, v.map(Math.round));
+    else if (/^mat[234]$/.test(t)) gl[`uniformMatrix${t[3]}fv`](loc, false, v);
+  }
+
+  draw() {
+    if (!this.program || this.lost) return;
+    const gl = this.gl, program = this.program;
+    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.clearColor(0.08, 0.08, 0.09, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.DEPTH_TEST);
+    gl.useProgram(program);
+    const time = (performance.now() - this.start) / 1000;
+    const flat = this.shape === 'plane';
+    // The plane fills the view as a bake does; the solids turn slowly when the texture animates.
+    const model = flat ? [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1] : rotation(this.animated ? 0.3 * time : 0.6, 0.45);
+    const viewProjection = flat ? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]
+                                : multiply(perspective(this.canvas.width / this.canvas.height), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -3.2, 1]);
+    gl.uniformMatrix4fv(gl.getUniformLocation(program, 'model'), false, model);
+    gl.uniformMatrix4fv(gl.getUniformLocation(program, 'view_projection'), false, viewProjection);
+    const timeLoc = gl.getUniformLocation(program, 'time');
+    if (timeLoc !== null) gl.uniform1f(timeLoc, time);
+    for (const info of this.uniforms) this.setUniform(program, info, this.values[info.name] ?? info.default);
+    const mesh = this.mesh(this.shape);
+    gl.bindVertexArray(mesh.vao);
+    gl.drawElements(gl.TRIANGLES, mesh.count, gl.UNSIGNED_INT, 0);
+    if (this.animated && !this.frame) {
+      this.frame = requestAnimationFrame(() => { this.frame = 0; this.draw(); });
+    }
+  }
+}

@@ -113,6 +113,8 @@ JobResult run_cpu_job(const std::string& command, const nlohmann::json& request,
       // The child names its temporary copy; the user knows it as the texture.
       for (std::size_t at; (at = result.error.find(texture.string())) != std::string::npos;)
         result.error.replace(at, texture.string().size(), "texture");
+      if (result.error.rfind("proctex: error: ", 0) == 0) result.error.erase(0, 16);
+      while (!result.error.empty() && result.error.back() == '\n') result.error.pop_back();
     }
   } catch (const BadRequest& e) {
     result.status = 400;

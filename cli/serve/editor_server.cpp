@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -96,6 +97,7 @@ class Server {
   httplib::Server http_;
   std::set<std::string> hosts_, origins_;
   std::counting_semaphore<16> jobs_{2};
+  int listen_socket_ = -1;
 };
 
 httplib::Server::HandlerResponse Server::check(const Request& req, Response& res) const {
@@ -154,6 +156,12 @@ void Server::save(const Request& req, Response& res) {
 }
 
 void Server::routes() {
+  // Debian's cpp-httplib is built with a listen backlog of 5, so a burst of connections would
+  // be reset; the socket is remembered here and its backlog raised once it listens.
+  http_.set_socket_options([this](socket_t sock) {
+    httplib::default_socket_options(sock);
+    listen_socket_ = sock;
+  });
   http_.set_payload_max_length(options_.max_body);
   http_.set_read_timeout(10, 0);
   http_.set_write_timeout(10, 0);
@@ -207,6 +215,7 @@ void Server::run(const std::function<void(int)>& on_ready) {
   if (port <= 0)
     throw UserError("cannot listen on " + options_.host + ":" + std::to_string(options_.port) +
                     " (is another server using the port?)");
+  if (listen_socket_ >= 0) ::listen(listen_socket_, SOMAXCONN);  // Linux updates the backlog
   hosts_ = allowed_hosts(options_, port);
   for (const std::string& host : hosts_) origins_.insert("http://" + host);
   // SIGINT and SIGTERM stop the server from a thread of its own (a signal handler may not).

@@ -1,0 +1,127 @@
+// Browser tests of the live editor, with puppeteer-core driving Debian's Chromium:
+//   a typed syntax error shows a marker on its line; fixing it updates the preview;
+//   a slider changes the picture; Render returns the CPU's image.
+//   node web/tests/editor_test.mjs PROCTEX TEXTURE_DIR
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { launch } from '../tools/chromium.mjs';
+import { startServer } from './start_server.mjs';
+
+const [proctex, textures] = process.argv.slice(2);
+const root = fs.mkdtempSync(path.join(os.tmpdir(), 'proctex-editor-test-'));
+fs.copyFileSync(path.join(textures, 'marble.ptl'), path.join(root, 'marble.ptl'));
+const server = await startServer(proctex, root);
+const browser = await launch();
+let failed = false;
+
+async function test(name, body) {
+  try {
+    await body();
+    console.log(`ok ${name}`);
+  } catch (e) {
+    failed = true;
+    console.log(`FAIL ${name}: ${e.stack || e}`);
+  }
+}
+
+try {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1400, height: 900 });
+  page.on('pageerror', (e) => console.log('page error:', e.message));
+  const compiles = () => page.evaluate(() => Number(document.body.dataset.compiled || 0));
+  const afterCompile = async (before) => page.waitForFunction((n) => Number(document.body.dataset.compiled || 0) > n, { timeout: 20000 }, before);
+  // The preview's pixels (its drawing buffer is preserved), as a short digest and a sample.
+  const pixels = () => page.evaluate(() => {
+    const gl = window.proctexEditor.preview.gl;
+    const data = new Uint8Array(64 * 64 * 4);
+    gl.readPixels(160, 160, 64, 64, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    return Array.from(data);
+  });
+  const difference = (a, b) => a.reduce((s, v, i) => s + Math.abs(v - b[i]), 0) / a.length;
+  const lineOf = (text) => page.evaluate((t) => {
+    const doc = window.proctexEditor.view.state.doc;
+    for (let i = 1; i <= doc.lines; ++i) if (doc.line(i).text.includes(t)) return i;
+    return 0;
+  }, text);
+  // Puts the cursor at the end of the first line containing `text`, in the editor itself.
+  const cursorAfter = (text) => page.evaluate((t) => {
+    const view = window.proctexEditor.view, doc = view.state.doc;
+    for (let i = 1; i <= doc.lines; ++i) {
+      const line = doc.line(i), at = line.text.indexOf(t);
+      if (at >= 0) { view.focus(); view.dispatch({ selection: { anchor: line.from + at + t.length } }); return; }
+    }
+    throw new Error(`no line with ${t}`);
+  }, text);
+
+  await page.goto(`${server.url}/?texture=marble.ptl`);
+  await page.waitForFunction(() => Number(document.body.dataset.compiled || 0) >= 1, { timeout: 20000 });
+  await page.waitForSelector('#status:not(.error)');
+  const initial = await pixels();
+
+  await test('a typed syntax error shows a marker on its line', async () => {
+    const line = await lineOf('float m = sin(');
+    await cursorAfter('float m = sin(');
+    const n = await compiles();
+    await page.keyboard.type(' @');
+    await afterCompile(n);
+    await page.waitForSelector('.cm-lintRange-error', { timeout: 10000 });
+    const marked = await page.evaluate(() => {
+      const mark = document.querySelector('.cm-lintRange-error');
+      const view = window.proctexEditor.view;
+      return view.state.doc.lineAt(view.posAtDOM(mark)).number;
+    });
+    assert.equal(marked, line, `the marker is on line ${marked}, the error on line ${line}`);
+    assert.match(await page.$eval('#status', (e) => e.textContent), /error/);
+  });
+
+  await test('fixing it updates the preview', async () => {
+    let n = await compiles();
+    await page.keyboard.press('Backspace');
+    await page.keyboard.press('Backspace');
+    await afterCompile(n);
+    assert.equal(await page.$('.cm-lintRange-error'), null, 'the marker is gone');
+    await cursorAfter('Amplitude * t');
+    n = await compiles();
+    await page.keyboard.type(' * 3.0');
+    await afterCompile(n);
+    await page.waitForSelector('#status:not(.error)');
+    const after = await pixels();
+    assert.ok(difference(initial, after) > 2, `the preview changed by ${difference(initial, after)} per channel`);
+  });
+
+  await test('a slider changes the picture', async () => {
+    const before = await pixels();
+    await page.$eval('input[type=range][data-uniform="Frequency"]', (s) => {
+      s.value = String(Number(s.max) * 0.9);
+      s.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    const after = await pixels();
+    assert.ok(difference(before, after) > 2, `the picture changed by ${difference(before, after)} per channel`);
+  });
+
+  await test('Render returns the CPU image', async () => {
+    await page.click('#render');
+    await page.waitForFunction(() => document.getElementById('cpu').naturalWidth > 0, { timeout: 60000 });
+    const size = await page.$eval('#cpu', (img) => [img.naturalWidth, img.naturalHeight]);
+    assert.deepEqual(size, [384, 384]);
+    // The marble on a sphere: many distinct colours, not a blank frame.
+    const colours = await page.$eval('#cpu', (img) => {
+      const c = document.createElement('canvas');
+      c.width = img.naturalWidth; c.height = img.naturalHeight;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      const d = g.getImageData(0, 0, c.width, c.height).data, seen = new Set();
+      for (let i = 0; i < d.length; i += 4) seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      return seen.size;
+    });
+    assert.ok(colours > 100, `the render has only ${colours} colours`);
+    assert.match(await page.$eval('#status', (e) => e.textContent), /rendered/);
+  });
+} finally {
+  await browser.close();
+  await server.stop();
+  fs.rmSync(root, { recursive: true, force: true });
+}
+process.exitCode = failed ? 1 : 0;

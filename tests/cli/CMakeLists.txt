@@ -35,3 +35,5 @@ set_tests_properties(cli.synth PROPERTIES LABELS quick)
 add_test(NAME cli.readers
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readers_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli.readers PROPERTIES LABELS quick)
+add_test(NAME cli.gallery_page COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gallery_page_test.py)
+set_tests_properties(cli.gallery_page PROPERTIES LABELS quick)

@@ -12,7 +12,7 @@ if(PROCTEX_BUILD_TESTS)
   # Compiles generated shaders with glslangValidator (Debian glslang-tools); the tests that need
   # it are skipped when it is not installed.
   find_program(PROCTEX_GLSLANG_VALIDATOR glslangValidator)
-  proctex_add_test(NAME noise_glsl_test
+  proctex_add_test(NAME noise_glsl_test HAS_SLOW
     SOURCES noise_glsl_test.cpp
     LIBS proctex::glsl_noise)
   target_compile_definitions(noise_glsl_test PRIVATE

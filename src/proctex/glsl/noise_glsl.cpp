@@ -1063,7 +1063,7 @@ std::string add_noise_function(const ir::NoiseSite& site, std::uint32_t seed, Li
         fractal,
         fill(R"(// evaluate_point.h fractal_point with noise.cpp compile()'s octaves: octave i (whole ones,
 // then a partial one weighted by the fraction) evaluates the basis at p lacunarity^i with
-// amplitude gain^i, both accumulated in float (amp *= gain; freq *= lacunarity)@PNOTE@.
+// amplitude gain^i, both accumulated in float (amp *= gain; freq *= lacunarity).@PNOTE@
 float @NAME@(vec4 p, float octaves, float lacunarity, float gain, float offset, float ridge_gain,
              ptl_Basis base, ivec4 period, out vec4 grad) {
   int whole = int(floor(octaves));
@@ -1091,8 +1091,8 @@ float @NAME@(vec4 p, float octaves, float lacunarity, float gain, float offset, 
               sub("OCTAVE_BASIS", site.periodic ? "ptl_octave_basis(base, period, period_scale, " +
                                                       dims_text(d) + ")"
                                                 : "base"),
-              sub("PNOTE", site.periodic ? "; a tileable sum's periods grow by the (integer) "
-                                           "lacunarity per octave"
+              sub("PNOTE", site.periodic ? "\n// A tileable sum's periods grow by the (integer) "
+                                           "lacunarity per octave."
                                          : "")}));
     unwarped = fractal + "(q, octaves, lacunarity, gain, offset, ridge_gain, base, period4, gq)";
   }
@@ -1104,7 +1104,8 @@ float @NAME@(vec4 p, float octaves, float lacunarity, float gain, float offset, 
     const std::string wn = add_gradient(d, site.periodic, ws, library);
     const char axis = "xyzw"[a];
     warp_lines += std::string("    q.") + axis + " = p4." + axis + " + warp_amplitude * " + wn +
-                  "(wp, wb, warp_grad[" + std::to_string(a) + "]);\n";
+                  "(wp, wb, warp_grad[" + std::to_string(a) + "]);  // seed warp_seed(" +
+                  std::to_string(seed) + ", " + std::to_string(a) + ")\n";
   }
   if (site.periodic) {
     library.add("ptl_warp_period", R"(// noise.cpp compile(): a tileable warp's period on each periodic axis is

@@ -76,7 +76,12 @@ std::string first_components(int d, const std::string& x) {
 
 // A fragment shader that calls each (site, seed)'s function with uniform config values, as the
 // emitter will, and reads the gradient of the sites that have one.
-std::string shader_for(const std::vector<std::pair<ir::NoiseSite, std::uint32_t>>& calls) {
+// The header of a GLSL ES 3.00 shader; the library is also valid desktop GLSL 3.30.
+constexpr const char* kEs300 = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+constexpr const char* kGlsl330 = "#version 330\n";
+
+std::string shader_for(const std::vector<std::pair<ir::NoiseSite, std::uint32_t>>& calls,
+                       const char* header = kEs300) {
   Library library;
   std::string body;
   int index = 0;
@@ -92,7 +97,7 @@ std::string shader_for(const std::vector<std::pair<ir::NoiseSite, std::uint32_t>
             ");\n";
     if (site.gradient) body += "  acc += " + (d == 1 ? g : g + ".x") + ";\n";
   }
-  return "#version 300 es\nprecision highp float;\nprecision highp int;\n\n" + library.text() +
+  return std::string(header) + "\n" + library.text() +
          "\nuniform float u_config[9];\nuniform ivec4 u_period;\nuniform vec2 u_zw;\n"
          "out vec4 out_color;\n\nvoid main() {\n  vec4 p = vec4(gl_FragCoord.xy * 0.01, u_zw);\n"
          "  float acc = 0.0;\n" +
@@ -167,6 +172,15 @@ TEST_P(NoiseGlslCompiles, EverySiteOfTheBasisInOneShader) {
   EXPECT_TRUE(v.ok) << v.messages;
 }
 
+// The same as desktop GLSL 3.30 (the emitter's glsl330 target).
+TEST_P(NoiseGlslCompiles, EverySiteOfTheBasisInOneGlsl330Shader) {
+  REQUIRE_VALIDATOR();
+  std::vector<std::pair<ir::NoiseSite, std::uint32_t>> calls;
+  for (const ir::NoiseSite& site : sites_for(GetParam().basis, GetParam().dims)) calls.push_back({site, 1u});
+  const Validation v = validate(shader_for(calls, kGlsl330));
+  EXPECT_TRUE(v.ok) << v.messages;
+}
+
 // Each site alone: its function pulls in everything it uses (in the combined shader another
 // site could have supplied a missing definition).
 TEST_P(NoiseGlslCompiles, SlowEachSiteAlone) {
@@ -177,6 +191,16 @@ TEST_P(NoiseGlslCompiles, SlowEachSiteAlone) {
     Library library;
     EXPECT_TRUE(v.ok) << add_noise_function(site, 3u, library) << ":\n" << v.messages;
   }
+}
+
+// The check above is not vacuous: a shader with a call to an undefined function fails.
+TEST(NoiseGlslValidator, RejectsABrokenShader) {
+  REQUIRE_VALIDATOR();
+  const Validation v = validate(std::string(kEs300) +
+                                "out vec4 o;\nvoid main() { o = vec4(ptl_undefined(1.0)); }\n");
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.messages.find("ptl_undefined"), std::string::npos) << v.messages;
+  fs::remove(v.messages.substr(v.messages.rfind("kept at ") + 8, v.messages.size() - v.messages.rfind("kept at ") - 9));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBases, NoiseGlslCompiles, testing::ValuesIn(all_basis_dims()),

@@ -107,6 +107,7 @@ std::string shader_for(const std::vector<std::pair<ir::NoiseSite, std::uint32_t>
 struct Validation {
   bool ok = false;
   std::string messages;
+  fs::path kept;  // the shader file, kept when it failed
 };
 
 // Runs glslangValidator on `shader` (a .frag file, so it is compiled as a fragment shader).
@@ -126,6 +127,7 @@ Validation validate(const std::string& shader) {
   if (v.ok) {
     fs::remove(path);
   } else {
+    v.kept = path;
     v.messages += "\n(shader kept at " + path.string() + ")";
   }
   return v;
@@ -200,7 +202,7 @@ TEST(NoiseGlslValidator, RejectsABrokenShader) {
                                 "out vec4 o;\nvoid main() { o = vec4(ptl_undefined(1.0)); }\n");
   EXPECT_FALSE(v.ok);
   EXPECT_NE(v.messages.find("ptl_undefined"), std::string::npos) << v.messages;
-  fs::remove(v.messages.substr(v.messages.rfind("kept at ") + 8, v.messages.size() - v.messages.rfind("kept at ") - 9));
+  fs::remove(v.kept);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBases, NoiseGlslCompiles, testing::ValuesIn(all_basis_dims()),

@@ -8,3 +8,7 @@ add_test(NAME glsl.pixels
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/glsl_library_test.py pixels
     $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples/textures)
 set_tests_properties(glsl.pixels PROPERTIES LABELS "browser" TIMEOUT 600)
+add_test(NAME glsl.conformance
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/glsl_conformance_test.py
+    $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/tests/lang)
+set_tests_properties(glsl.conformance PROPERTIES LABELS "browser" TIMEOUT 600)

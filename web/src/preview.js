@@ -105,8 +105,8 @@ export class Preview {
   setUniform(program, info, value) {
     const gl = this.gl, loc = gl.getUniformLocation(program, info.name);
     if (loc === null) return;
-    const v = Array.isArray(value) ? value.map(Number) : [Number(value)];
-    const t = info.type;
+    const v = (Array.isArray(value) ? value : [value]).flat().map(Number);
+    const t = info.type.replace(/\[\d+\]$/, '');  // an array takes its elements' setter
     if (t === 'float') gl.uniform1fv(loc, v);
     else if (/^vec[234]$/.test(t)) gl[`uniform${t[3]}fv`](loc, v);
     else if (t === 'int' || t === 'bool') gl.uniform1iv(loc, v.map(Math.round));

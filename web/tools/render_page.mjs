@@ -46,7 +46,7 @@ window.renderFragment = ({ frag, width, height, region, time, uniforms }) => {
     const u = gl.getUniformLocation(program, name);
     if (u === null) return;
     const info = [...Array(gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS)).keys()]
-      .map((i) => gl.getActiveUniform(program, i)).find((a) => a.name === name);
+      .map((i) => gl.getActiveUniform(program, i)).find((a) => a.name === name || a.name === name + '[0]');
     const v = Array.isArray(values) ? values : [values];
     const t = info.type;
     if (t === gl.FLOAT) gl.uniform1fv(u, v); else if (t === gl.FLOAT_VEC2) gl.uniform2fv(u, v);

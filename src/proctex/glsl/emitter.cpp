@@ -49,33 +49,72 @@ void refuse_fields(const ir::Program& program) {
                       "`proctex render` and `proctex bake --mesh` supply");
 }
 
-// The GLSL expression of component `i` of a parameter of PTL type `type` named `name`.
+// A parameter's type split into its element type and count: "vec2[3]" is vec2 x 3, "float" is
+// float x 1 (count 0: not an array).
+struct ParameterShape {
+  std::string element;
+  std::size_t count = 0;
+};
+
+ParameterShape shape_of(const ir::Parameter& param) {
+  const std::string& t = param.type;
+  const std::size_t bracket = t.find('[');
+  if (bracket == std::string::npos || t.back() != ']') return {t, 0};
+  return {t.substr(0, bracket), static_cast<std::size_t>(std::stoul(t.substr(bracket + 1)))};
+}
+
+// Component `i` of element `e`'s `element` type, after `base` names the element.
+std::string element_component(const std::string& base, const std::string& element, std::size_t components,
+                              std::size_t i) {
+  if (components == 1) return base;
+  if (element.starts_with("mat")) {
+    const std::size_t rows = element == "mat2" ? 2 : element == "mat3" ? 3 : 4;
+    return base + "[" + std::to_string(i / rows) + "][" + std::to_string(i % rows) + "]";
+  }
+  return base + "." + "xyzw"[i];
+}
+
+bool gpu_type(const std::string& t) {
+  static const char* kTypes[] = {"float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4",
+                                 "bvec2", "bvec3", "bvec4", "mat2", "mat3", "mat4"};
+  for (const char* k : kTypes)
+    if (t == k) return true;
+  return false;
+}
+
+// The GLSL expression of component `i` of a parameter (scalar, vector, matrix or an array of
+// them, as the IR stores it: element after element, each column-major).
 std::string parameter_component(const ir::Parameter& param, std::size_t i) {
   if (param.name.starts_with("ptl_"))
     throw GlslError(param.loc, "uniform '" + param.name +
                                    "': names beginning with ptl_ are reserved for the GPU shader's own");
-  const std::string& t = param.type;
-  const std::size_t n = param.regs.size();
-  if (n == 1 && (t == "float" || t == "int" || t == "bool")) return param.name;
-  if (t.starts_with("vec") || t.starts_with("ivec") || t.starts_with("bvec"))
-    return param.name + "." + "xyzw"[i];
-  if (t.starts_with("mat")) {
-    const std::size_t rows = t == "mat2" ? 2 : t == "mat3" ? 3 : 4;
-    return param.name + "[" + std::to_string(i / rows) + "][" + std::to_string(i % rows) + "]";
-  }
-  throw GlslError(param.loc, "uniform '" + param.name + "' of type " + t +
-                                 " cannot be a GPU uniform (scalars, vectors and matrices can)");
+  const ParameterShape shape = shape_of(param);
+  if (!gpu_type(shape.element))
+    throw GlslError(param.loc, "uniform '" + param.name + "' of type " + param.type +
+                                   " cannot be a GPU uniform (scalars, vectors, matrices and arrays of them can)");
+  const std::size_t per = shape.count ? param.regs.size() / shape.count : param.regs.size();
+  const std::string base = shape.count ? param.name + "[" + std::to_string(i / per) + "]" : param.name;
+  return element_component(base, shape.element, per, i % per);
 }
 
 // A parameter's value (its default, or the bits given) as a GLSL constructor.
 std::string parameter_value(const ir::Program& program, const ir::Parameter& param,
                             const std::vector<std::uint32_t>& bits) {
-  std::string args;
-  for (std::size_t i = 0; i < param.regs.size(); ++i) {
-    if (i) args += ", ";
-    args += detail::constant_text(program.regs[param.regs[i]].type, bits[i]);
-  }
-  return param.regs.size() == 1 ? args : param.type + "(" + args + ")";
+  const ParameterShape shape = shape_of(param);
+  const std::size_t per = shape.count ? param.regs.size() / shape.count : param.regs.size();
+  auto element = [&](std::size_t e) {
+    std::string args;
+    for (std::size_t c = 0; c < per; ++c) {
+      if (c) args += ", ";
+      const std::size_t i = e * per + c;
+      args += detail::constant_text(program.regs[param.regs[i]].type, bits[i]);
+    }
+    return per == 1 ? args : shape.element + "(" + args + ")";
+  };
+  if (!shape.count) return element(0);
+  std::string list;
+  for (std::size_t e = 0; e < shape.count; ++e) list += (e ? ", " : "") + element(e);
+  return param.type + "(" + list + ")";
 }
 
 struct InterfaceUse {

@@ -10,8 +10,21 @@
 //     arrays, dynamic indexing of vectors and arrays, and loops with run-time bounds);
 //   - `precision highp float; precision highp int;` before the library text (the hashing needs
 //     32-bit ints, the tables and lattice arithmetic 32-bit floats);
-//   - no names of its own that start with `ptl_` (the library's prefix).
-// No extensions are needed.
+//   - none of the library's names (below) for its own definitions, in GLSL or as Library keys.
+// No extensions are needed. The same text is also valid desktop GLSL 3.30 (`#version 330`;
+// noise_glsl_test compiles every site both ways).
+//
+// Names. Every GLSL name the library emits starts with `ptl_`, followed by one of: noise_, perm_,
+// value, feature, hash_, white, gradient, simplex, cellular, cell_search, CellSearch, Basis,
+// make_basis, set_simplex_periods, octave, OctaveState, split_point, floor_mod, lerp, fade_,
+// corner_, reduce_corners, wrap_, fold_index, distance_, metric_, warp_period. Library keys are
+// these names (a key may hold several functions, e.g. ptl_metric_euclidean). Other ptl_ names
+// (the emitter's ptl_color) are free, but a separate prefix is safer.
+//
+// The seed is a compile-time constant: a texture whose noise seed is a run-time (uniform) value
+// cannot be emitted with this library. The domain warp's amplitude is a run-time value, so every
+// site's function contains the warp (dims gradient noises over the seeds warp_seed(seed, axis))
+// behind `if (warp_amplitude != 0.0)`, and its permutation tables.
 //
 // Layout of the emitted code. Internally every point, gradient and period is a vec4/ivec4 whose
 // components past the site's dims are 0; the function add_noise_function returns converts
@@ -21,6 +34,15 @@
 // floats per axis), each emitted once and only when a site needs it. The domain warp reads the
 // permutations of the seeds warp_seed(seed, axis) of noise.cpp. Functions per dimension carry
 // the dimension in their name (ptl_gradient3_s0), periodic variants "_periodic".
+//
+// Agreement, measured: Chromium's WebGL2 on SwiftShader (IEEE float, no fusing) reproduced the
+// CPU's scalar reference bit for bit, values and analytic gradients, in 492 cases (2048 points
+// each, some on lattice points, some at |x| up to 4e14): every basis, dims 1-4, seeds 0, 7 and
+// others, all fractals with whole, fractional and below-1 octaves, warps, tileable noise with
+// periods 1 to 2^19, every cellular return and metric (including the 5^D fallback search). On
+// hardware GPUs expect float round-off (fused multiply-adds, GLSL ES's division and sqrt
+// precision), and a rare different cell for white and cellular noise at a point within
+// round-off of a cell boundary.
 //
 // Known differences from the CPU (none of them is reachable with sensible inputs):
 //   - The config values arrive at run time, so nothing validates them as noise.cpp's validate()

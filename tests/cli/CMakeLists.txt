@@ -37,3 +37,6 @@ add_test(NAME cli.readers
 set_tests_properties(cli.readers PROPERTIES LABELS quick)
 add_test(NAME cli.gallery_page COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gallery_page_test.py)
 set_tests_properties(cli.gallery_page PROPERTIES LABELS quick)
+add_test(NAME cli.glsl
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples/textures)
+set_tests_properties(cli.glsl PROPERTIES LABELS quick)

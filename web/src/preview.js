@@ -11,7 +11,7 @@ out vec3 P; out vec3 N; out vec2 uv; out vec3 Pref; out vec3 I; out vec4 C; out 
 void main() {
   P = position; Pref = position; N = normal; uv = texcoord;
   vec4 world = model * vec4(position, 1.0);
-  I = normalize(world.xyz - vec3(0.0, 0.0, 3.2));
+  I = normalize(world.xyz - vec3(0.0, 0.0, 4.2));
   C = vec4(0.0); Cd = vec4(1.0);
   gl_Position = view_projection * world;
 }`;
@@ -125,9 +125,9 @@ export class Preview {
     const time = (performance.now() - this.start) / 1000;
     const flat = this.shape === 'plane';
     // The plane fills the view as a bake does; the solids turn slowly when the texture animates.
-    const model = flat ? [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1] : rotation(this.animated ? 0.3 * time : 0.6, 0.45);
+    const model = flat ? [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1] : rotation(this.animated ? 0.3 * time : 0.6, this.shape === 'torus' ? 0.8 : 0.45);
     const viewProjection = flat ? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]
-                                : multiply(perspective(this.canvas.width / this.canvas.height), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -3.2, 1]);
+                                : multiply(perspective(this.canvas.width / this.canvas.height), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -4.2, 1]);
     gl.uniformMatrix4fv(gl.getUniformLocation(program, 'model'), false, model);
     gl.uniformMatrix4fv(gl.getUniformLocation(program, 'view_projection'), false, viewProjection);
     const timeLoc = gl.getUniformLocation(program, 'time');

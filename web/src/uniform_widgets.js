@@ -1,7 +1,7 @@
 // A widget per uniform, by its type: a slider for a float (its range from a `// range A..B`
 // comment, else around its default), a colour picker for a vec3 whose default is a colour
 // (every component in [0, 1]) or whose name says colour, number fields for other vectors and
-// ints, a checkbox for a bool. onChange(name, value) receives numbers (arrays for vectors).
+// ints, a checkbox for a bool (see isColour for which vec3s are colours). onChange(name, value) receives numbers (arrays for vectors).
 function hex(rgb) {
   return '#' + rgb.map((c) => Math.round(Math.min(Math.max(c, 0), 1) * 255).toString(16).padStart(2, '0')).join('');
 }
@@ -10,8 +10,13 @@ function fromHex(text) {
   return [1, 3, 5].map((i) => parseInt(text.slice(i, i + 2), 16) / 255);
 }
 
+// A vec3 is a colour when its name says so, or when its default lies in [0, 1] and its name
+// does not say it is a place or a direction (Center = (0.5, 0.5, 0) is a position).
 function isColour(u) {
-  return u.type === 'vec3' && (/colou?r/i.test(u.name) || u.default.every((c) => c >= 0 && c <= 1));
+  if (u.type !== 'vec3') return false;
+  if (/colou?r/i.test(u.name)) return true;
+  if (/cent(er|re)|offset|dir|scale|size|pos|axis|normal|light|freq/i.test(u.name)) return false;
+  return u.default.every((c) => c >= 0 && c <= 1);
 }
 
 function sliderRange(u) {

@@ -8,7 +8,7 @@
 // clamped or quantised. Exit status 1 with the compile log when the shader does not compile.
 import fs from 'node:fs';
 import { launch } from './chromium.mjs';
-import { renderPage } from './render_page.mjs';
+import { harnessPage } from './harness_page.mjs';
 
 function parseArgs(argv) {
   const args = { region: '0,0,1,1', time: '0', uniforms: '{}' };
@@ -30,7 +30,7 @@ const args = parseArgs(process.argv.slice(2));
 const browser = await launch();
 try {
   const page = await browser.newPage();
-  await page.setContent(renderPage);
+  await page.setContent(harnessPage);
   const result = await page.evaluate((a) => window.renderFragment(a), {
     frag: args.frag, width: args.width, height: args.height, region: args.region,
     time: args.time, uniforms: args.uniforms });

@@ -5,14 +5,14 @@
 // (NaN and infinities as strings) or {"error": the compile log} per job.
 import fs from 'node:fs';
 import { launch } from './chromium.mjs';
-import { pointPage } from './point_page.mjs';
+import { harnessPage } from './harness_page.mjs';
 
 const [jobsPath, resultsPath] = process.argv.slice(2);
 const jobs = JSON.parse(fs.readFileSync(jobsPath, 'utf8'));
 const browser = await launch();
 try {
   const page = await browser.newPage();
-  await page.setContent(pointPage);
+  await page.setContent(harnessPage);
   const results = [];
   for (const job of jobs) results.push(await page.evaluate((j) => window.runJob(j), job));
   fs.writeFileSync(resultsPath + '.tmp', JSON.stringify(results));

@@ -1,0 +1,138 @@
+// The page the GLSL tools load (run_fragment.mjs, run_points.mjs): WebGL2 in a canvas, drawing
+// into an RGBA32F framebuffer that is read back as floats, so values are neither clamped nor
+// quantised. The vertex shaders supply the varyings of glsl/emitter.h:
+//   renderFragment: a full-screen quad shaded as `proctex bake` shades the plane;
+//   runJob: single points, as the conformance suite evaluates programs (P the point,
+//           uv = P.xy, derivatives 0 since every pixel of the 2x2 quad shades the same point).
+export const harnessPage = `<!doctype html><html><body><canvas id="c" width="1" height="1"></canvas><script>
+const planeVertex = \`#version 300 es
+in vec2 corner;
+uniform vec4 ptl_region;
+out vec3 P; out vec3 N; out vec2 uv; out vec3 Pref; out vec3 I; out vec4 C; out vec4 Cd;
+void main() {
+  uv = corner * 0.5 + 0.5;
+  P = vec3(ptl_region.xy + uv * (ptl_region.zw - ptl_region.xy), 0.0);
+  N = vec3(0.0, 0.0, 1.0); Pref = P; I = vec3(0.0, 0.0, -1.0); C = vec4(0.0); Cd = vec4(1.0);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}\`;
+const pointVertex = \`#version 300 es
+in vec2 corner;
+uniform vec3 ptl_at;
+out vec3 P; out vec3 N; out vec2 uv; out vec3 Pref; out vec3 I; out vec4 C; out vec4 Cd;
+void main() {
+  P = ptl_at; Pref = ptl_at; uv = ptl_at.xy; N = vec3(0.0, 0.0, 1.0); I = vec3(0.0, 0.0, -1.0);
+  C = vec4(0.0); Cd = vec4(1.0);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}\`;
+const canvas = document.getElementById('c');
+const gl = canvas.getContext('webgl2');
+const floatTargets = gl && gl.getExtension('EXT_color_buffer_float');
+let quad = null;
+
+function compile(type, text) {
+  const s = gl.createShader(type);
+  gl.shaderSource(s, text);
+  gl.compileShader(s);
+  if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(s));
+  return s;
+}
+
+// The program of a vertex and a fragment shader, bound to the quad, or throws the driver's log.
+function build(vertex, frag) {
+  if (!gl) throw new Error('no WebGL2 context');
+  if (!floatTargets) throw new Error('no EXT_color_buffer_float');
+  const program = gl.createProgram();
+  gl.attachShader(program, compile(gl.VERTEX_SHADER, vertex));
+  gl.attachShader(program, compile(gl.FRAGMENT_SHADER, frag));
+  gl.bindAttribLocation(program, 0, 'corner');
+  gl.linkProgram(program);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
+  gl.useProgram(program);
+  if (!quad) {
+    quad = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, quad);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 1, -1, -1, 1, 1, 1]), gl.STATIC_DRAW);
+  }
+  gl.bindBuffer(gl.ARRAY_BUFFER, quad);
+  gl.enableVertexAttribArray(0);
+  gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+  return program;
+}
+
+// Sets a uniform (any scalar, vector, matrix or array of them) from a flat list of numbers.
+function setUniform(program, name, values) {
+  const u = gl.getUniformLocation(program, name);
+  if (u === null) return;
+  let info = null;
+  for (let i = 0; i < gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS); ++i) {
+    const a = gl.getActiveUniform(program, i);
+    if (a.name === name || a.name === name + '[0]') info = a;
+  }
+  const v = [].concat(values).map(Number), t = info.type;
+  const f = { [gl.FLOAT]: 'uniform1fv', [gl.FLOAT_VEC2]: 'uniform2fv', [gl.FLOAT_VEC3]: 'uniform3fv', [gl.FLOAT_VEC4]: 'uniform4fv',
+              [gl.INT]: 'uniform1iv', [gl.INT_VEC2]: 'uniform2iv', [gl.INT_VEC3]: 'uniform3iv', [gl.INT_VEC4]: 'uniform4iv',
+              [gl.BOOL]: 'uniform1iv', [gl.BOOL_VEC2]: 'uniform2iv', [gl.BOOL_VEC3]: 'uniform3iv', [gl.BOOL_VEC4]: 'uniform4iv' }[t];
+  if (f) gl[f](u, f.endsWith('iv') ? v.map(Math.round) : v);
+  else if (t === gl.FLOAT_MAT2) gl.uniformMatrix2fv(u, false, v);
+  else if (t === gl.FLOAT_MAT3) gl.uniformMatrix3fv(u, false, v);
+  else if (t === gl.FLOAT_MAT4) gl.uniformMatrix4fv(u, false, v);
+}
+
+function floatTarget(width, height) {
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+  const fb = gl.createFramebuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+  const read = () => {
+    const out = new Float32Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
+    gl.deleteFramebuffer(fb);
+    gl.deleteTexture(texture);
+    return out;
+  };
+  return read;
+}
+
+function setAll(program, uniforms, time) {
+  for (const [name, values] of Object.entries(uniforms || {})) setUniform(program, name, values);
+  setUniform(program, 'time', [time || 0]);
+}
+
+window.renderFragment = ({ frag, width, height, region, time, uniforms }) => {
+  let program;
+  try { program = build(planeVertex, frag); } catch (e) { return { error: String(e.message || e) }; }
+  canvas.width = width; canvas.height = height;
+  gl.uniform4fv(gl.getUniformLocation(program, 'ptl_region'), region);
+  setAll(program, uniforms, time);
+  const read = floatTarget(width, height);
+  gl.viewport(0, 0, width, height);
+  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  const pixels = read();
+  gl.deleteProgram(program);
+  const err = gl.getError();
+  if (err) return { error: 'WebGL error ' + err };
+  // GL's rows run from the bottom; images from the top.
+  const rows = new Float32Array(width * height * 4);
+  for (let y = 0; y < height; ++y)
+    rows.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  return { pixels: Array.from(rows) };
+};
+
+window.runJob = ({ frag, points, uniforms, time }) => {
+  let program;
+  try { program = build(pointVertex, frag); } catch (e) { return { error: String(e.message || e) }; }
+  setAll(program, uniforms, time);
+  const read = floatTarget(points.length, 1);
+  points.forEach((p, i) => {
+    gl.viewport(i, 0, 1, 1);
+    gl.uniform3fv(gl.getUniformLocation(program, 'ptl_at'), p);
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  });
+  const out = read();
+  gl.deleteProgram(program);
+  // NaN and infinities survive the float framebuffer; JSON has no words for them.
+  return { colors: Array.from(out).map((v) => (Number.isFinite(v) ? v : String(v))) };
+};
+</script></body></html>`;

@@ -5,7 +5,8 @@ editor. Everything shown is HTML-escaped (captions hold |, < and &).
 
   gallery_page.py OUT_DIR ENTRIES_FILE ROOT > index.html
 Entries: one per line, fields separated by the unit separator (0x1f): name, caption, command,
-spectrum image, display mode; "#section" and a title start a section.
+spectrum image, display mode (empty, tile, strip, synth: exemplar and result, pair: one
+image of two pictures side by side); "#section" and a title start a section.
 """
 import glob
 import html
@@ -20,12 +21,13 @@ header { padding: 1.2em 2em; background: #222; color: #eee; }
 header a { color: #9cf; }
 nav { padding: 0.6em 2em; background: #e6e6e2; position: sticky; top: 0; z-index: 1; }
 nav a { margin-right: 1.2em; color: #225; }
-section { padding: 0 2em 1em; }
+section { padding: 0 2em 1em; scroll-margin-top: 2.5em; }
 h2 { border-bottom: 1px solid #ccc; padding-top: 1em; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(280px, 1fr)); gap: 1em; }
 figure { margin: 0; background: #fff; padding: 0.8em; border-radius: 4px; box-shadow: 0 1px 2px #0002; }
 figure img, .tile { max-width: 100%; image-rendering: auto; }
 figure.wide { grid-column: 1 / -1; }
+figure.pair { grid-column: span 2; }
 figcaption { font-weight: 600; margin: 0.3em 0; }
 details { font-size: 12px; margin-top: 0.4em; }
 code, pre { font-size: 12px; white-space: pre-wrap; word-break: break-word; }
@@ -56,8 +58,8 @@ def figure(out_dir, root, e):
     name, mode = e["name"], e["mode"]
     esc = html.escape
     parts = []
-    wide = mode in ("strip", "synth")
-    parts.append(f'<figure id="{esc(os.path.basename(name))}"{" class=wide" if wide else ""}>')
+    kind = "wide" if mode in ("strip", "synth") else "pair" if mode == "pair" else ""
+    parts.append(f'<figure id="{esc(os.path.basename(name))}"{f" class={kind}" if kind else ""}>')
     parts.append(f"<figcaption>{esc(e['caption'])}</figcaption>")
     if mode == "strip":
         for frame in sorted(glob.glob(os.path.join(out_dir, f"{name}_[0-9]*.png"))):

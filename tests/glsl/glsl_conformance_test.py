@@ -85,6 +85,39 @@ def close(got, want, tolerance):
     return abs(got - want) <= a + r * abs(want)
 
 
+# Values the CPU refuses at run time (noise.cpp's validate) show the error colour on the GPU;
+# valid ones the CPU's value. (source, uniforms, want: None for the CPU's value via bake --points)
+FBM = "uniform float Octaves = 6.0;\nuniform float Lacunarity = 1.92;\nvarying vec3 P;\n" \
+      "void main() { gl_FragColor = vec4(fbm(P * 4.0, Octaves, Lacunarity, 0.5), 0.0, 0.0, 1.0); }\n"
+RUNTIME_CASES = [
+    ("octaves 6", FBM, {"Octaves": [6.0]}, None),
+    ("octaves 40 (the CPU: must be in (0, 32])", FBM, {"Octaves": [40.0]}, [1.0, 0.0, 1.0, 1.0]),
+    ("octaves 0", FBM, {"Octaves": [0.0]}, [1.0, 0.0, 1.0, 1.0]),
+    ("lacunarity -1 (the CPU: must be a positive number)", FBM, {"Lacunarity": [-1.0]}, [1.0, 0.0, 1.0, 1.0]),
+]
+
+
+def runtime_jobs(proctex, tmp):
+    """Jobs and expectations for RUNTIME_CASES."""
+    jobs, wants = [], []
+    for name, source, uniforms, want in RUNTIME_CASES:
+        path = os.path.join(tmp, "case.ptl")
+        with open(path, "w") as f:
+            f.write(source)
+        meta = json.loads(subprocess.run([proctex, "glsl", path, "--json"], check=True, capture_output=True,
+                                         text=True).stdout)
+        point = [0.3, 0.7, 0.1]
+        if want is None:
+            sets = [a for k, v in uniforms.items() for a in ("--set", f"{k}={v[0]}")]
+            cpu = subprocess.run([proctex, "bake", path, "--points", "-", *sets], input=" ".join(map(str, point)),
+                                 check=True, capture_output=True, text=True).stdout
+            want = [float(x) for x in cpu.split()]
+        jobs.append({"frag": meta["glsl"], "points": [point], "uniforms": {**uniform_values(meta, []), **uniforms},
+                     "time": 0})
+        wants.append((name, want))
+    return jobs, wants
+
+
 def main():
     proctex, root = sys.argv[1:3]
     files = sorted(os.path.join(d, f) for d, _, fs in os.walk(root) for f in fs if f.endswith(".ptl"))
@@ -112,11 +145,19 @@ def main():
                      "time": case["time"]})
         cases.append((name, case))
     with tempfile.TemporaryDirectory() as tmp:
+        extra_jobs, extra_wants = runtime_jobs(proctex, tmp)
+        jobs += extra_jobs
         jobs_path, results_path = os.path.join(tmp, "jobs.json"), os.path.join(tmp, "results.json")
         with open(jobs_path, "w") as f:
             json.dump(jobs, f)
         subprocess.run(["node", RUN_POINTS, jobs_path, results_path], check=True)
         results = json.load(open(results_path))
+    for (name, want), result in zip(extra_wants, results[len(cases):]):
+        got = result.get("colors", result)
+        ok = "colors" in result and all(close(g, w, (1e-5, 1e-5)) for g, w in zip(got, want))
+        print(("ok " if ok else "FAIL ") + f"run-time values, {name}: got {got}, want {want}")
+        if not ok:
+            failures.append(f"run-time values, {name}")
     passed = 0
     for (name, case), result in zip(cases, results):
         if "error" in result:

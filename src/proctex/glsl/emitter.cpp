@@ -205,6 +205,7 @@ std::string declarations(const ir::Program& program) {
   for (std::uint32_t k = 0; k < program.loop_count; ++k)
     text += "  int ptl_ticks" + std::to_string(k) + " = 0;\n";
   if (program.loop_count) text += "  bool ptl_over_budget = false;\n";
+  if (!program.noise_sites.empty()) text += "  bool ptl_bad_noise = false;\n";
   return text;
 }
 
@@ -269,6 +270,10 @@ std::string result(const ir::Program& program, const char* target) {
     text += "  if (ptl_over_budget) ptl_result = vec4(" + float_literal(kBudgetColour[0]) + ", " +
             float_literal(kBudgetColour[1]) + ", " + float_literal(kBudgetColour[2]) + ", " +
             float_literal(kBudgetColour[3]) + ");  // a loop passed its budget\n";
+  if (!program.noise_sites.empty())
+    text += "  if (ptl_bad_noise) ptl_result = vec4(" + float_literal(kBudgetColour[0]) + ", " +
+            float_literal(kBudgetColour[1]) + ", " + float_literal(kBudgetColour[2]) + ", " +
+            float_literal(kBudgetColour[3]) + ");  // a noise got values the CPU refuses\n";
   return text + "  " + target + " = ptl_result;\n";
 }
 

@@ -51,7 +51,9 @@ struct EmitOptions {
   std::vector<std::vector<std::uint32_t>> parameter_values;
 };
 
-// The colour a pixel shows when a loop passed its budget: magenta.
+// The colour a pixel shows where the CPU would stop with a run-time error: a loop passed its
+// budget, or a noise got configuration values (octaves, jitter, ...) that the CPU refuses.
+// Magenta.
 inline constexpr float kBudgetColour[4] = {1.0f, 0.0f, 1.0f, 1.0f};
 
 struct Shader {

@@ -121,6 +121,36 @@ std::vector<std::string> InstructionWriter::statements(const ir::Instruction& in
   }
 }
 
+// The checks noise.cpp's validate() makes of a noise's configuration, for the values that arrive
+// at run time (uniforms a user drags): where the CPU refuses the noise with an error, the pixel
+// shows the error colour instead of some value.
+void add_noise_config_check(Library& library) {
+  library.add("ptl_check_noise_config",
+              "bool ptl_check_noise_config(float octaves, float lacunarity, float gain, float offset,\n"
+              "    float ridge_gain, float gradient_weight, float jitter, float warp_amplitude,\n"
+              "    float warp_frequency, bool fractal, ivec4 period) {\n"
+              "  bool periodic = any(notEqual(period, ivec4(0)));\n"
+              "  if (any(lessThan(period, ivec4(0))) || any(greaterThan(period, ivec4(1048576)))) return false;\n"
+              "  if (!(jitter >= 0.0 && jitter <= 1.0) || !(gradient_weight >= 0.0 && gradient_weight <= 1.0)) return false;\n"
+              "  if (fractal) {\n"
+              "    if (!(octaves > 0.0 && octaves <= 32.0) || !(lacunarity > 0.0) || isinf(lacunarity)) return false;\n"
+              "    if (isnan(gain) || isinf(gain) || isnan(offset) || isinf(offset) || isnan(ridge_gain) || isinf(ridge_gain)) return false;\n"
+              "    if (periodic && floor(lacunarity) != lacunarity) return false;\n"
+              "    // The last octave's frequency and amplitude below 1e30 (log(1e30) = 69.08).\n"
+              "    float last = ceil(octaves) - 1.0;\n"
+              "    if (last * log(lacunarity) >= 69.0775 || last * log(abs(gain)) >= 69.0775) return false;\n"
+              "    vec4 top = vec4(period) * exp(last * log(lacunarity));\n"
+              "    if (any(greaterThan(top, vec4(1048576.0)))) return false;\n"
+              "  }\n"
+              "  if (warp_amplitude != 0.0) {\n"
+              "    if (isnan(warp_amplitude) || isinf(warp_amplitude) || isnan(warp_frequency) || isinf(warp_frequency)) return false;\n"
+              "    vec4 warped = vec4(period) * warp_frequency;\n"
+              "    if (periodic && any(notEqual(warped, floor(warped)))) return false;\n"
+              "  }\n"
+              "  return true;\n"
+              "}\n");
+}
+
 std::vector<std::string> InstructionWriter::noise(const ir::Instruction& in, Library& library) const {
   const ir::NoiseSite& site = program_.noise_sites.at(in.imm);
   const int d = site.dims;
@@ -144,8 +174,17 @@ std::vector<std::string> InstructionWriter::noise(const ir::Instruction& in, Lib
   std::string args = vec_of(0, false);
   for (int c = 1; c < ir::kNoiseConfigCount; ++c) args += ", " + r(in.src[d + c]);
   args += ", " + (site.periodic ? vec_of(d + ir::kNoiseConfigCount, true) : vec_type(d, true) + "(0)");
+  add_noise_config_check(library);
+  std::string config;
+  for (int c = 1; c < ir::kNoiseConfigCount; ++c) config += r(in.src[d + c]) + ", ";
+  std::string period4 = "ivec4(";
+  for (int a = 0; a < 4; ++a)
+    period4 += (a ? ", " : "") + (site.periodic && a < d ? r(in.src[d + ir::kNoiseConfigCount + a]) : std::string("0"));
+  period4 += ")";
   std::vector<std::string> out;
   out.push_back("{");
+  out.push_back("  if (!ptl_check_noise_config(" + config + (site.fractal != ir::NoiseFractal::None ? "true" : "false") +
+                ", " + period4 + ")) ptl_bad_noise = true;");
   out.push_back("  " + vec_type(d, false) + " g;");
   out.push_back("  " + r(in.dst[0]) + " = " + function + "(" + args + ", g);");
   if (site.gradient)

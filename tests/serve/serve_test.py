@@ -29,10 +29,25 @@ def check(condition, what):
         FAILURES.append(what)
 
 
+# Under AddressSanitizer (scripts/test-asan sets ASAN_OPTIONS) freed memory waits in a
+# quarantine, 256 MiB by default, which would read as growth: the server gets a small one, and
+# the bound allows for the sanitizer's own redzones and shadow.
+SANITIZED = "ASAN_OPTIONS" in os.environ
+MEMORY_BOUND_MIB = 512 if SANITIZED else 256
+
+
+def server_environment():
+    env = dict(os.environ)
+    if SANITIZED:
+        env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"] + ":quarantine_size_mb=16:thread_local_quarantine_size_kb=256"
+    return env
+
+
 class Server:
     def __init__(self, proctex, root, *extra):
         self.process = subprocess.Popen([proctex, "serve", "--port", "0", "--root", root, *extra],
-                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                        env=server_environment())
         line = self.process.stdout.readline()
         m = re.search(r"http://127\.0\.0\.1:(\d+)/", line)
         if not m:
@@ -165,7 +180,8 @@ def load(proctex, textures):
         print(f"800 compiles, 200 at a time: {elapsed:.1f} s, resident memory {before // 1024} -> {after // 1024} MiB")
         check(not failed, f"no request failed ({len(failed)} did)")
         check(elapsed < 120, f"they finished within 120 s ({elapsed:.1f} s)")
-        check(after - before < 256 * 1024, f"memory grew by {(after - before) // 1024} MiB (bound 256 MiB)")
+        check(after - before < MEMORY_BOUND_MIB * 1024,
+              f"memory grew by {(after - before) // 1024} MiB (bound {MEMORY_BOUND_MIB} MiB)")
         check(server.alive(), "the server answers after the load")
     finally:
         server.stop()

@@ -5,6 +5,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code, so that the same libraries link into the Python extension (a
+# shared object); cmake/ProctexOptions.cmake adds -fno-semantic-interposition so that this
+# costs the kernels no inlining.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(PROCTEX_BUILD_TESTS "Build the unit and command-line tests" ON)
 option(PROCTEX_BUILD_FUZZ "Build the libFuzzer target (clang only; the fuzz preset)" OFF)
@@ -41,6 +45,7 @@ add_subdirectory(src/proctex/texture)
 add_subdirectory(src/proctex/rd)
 add_subdirectory(src/proctex/render)
 add_subdirectory(cli)
+add_subdirectory(python)
 if(PROCTEX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -8,6 +8,7 @@
 
 #include "proctex/base/cpu.h"
 #include "proctex/noise/noise.h"
+#include "proctex/noise/sampling.h"
 
 namespace {
 
@@ -139,6 +140,25 @@ void BM_proctex_threads(benchmark::State& state) {
   report(state, n);
 }
 BENCHMARK(BM_proctex_threads)->Arg(1)->Arg(2)->UseRealTime();
+
+// A 1024x1024 slice of 3D gradient noise through noise::sample_slice, the C++ side of
+// proctex.noise.grid((1, 1024, 1024), frequency=8) (bench/python/run compares the two).
+void BM_slice_1024(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const proctex::noise::Noise noise(spec_for(Basis::Gradient, Fractal::None), 3);
+  proctex::noise::Slice slice;
+  slice.width = slice.height = 1024;
+  slice.step = 8.0 / 1024;
+  slice.origin[2] = 0.5 * slice.step;
+  std::vector<float> out(1024 * 1024);
+  for (auto _ : state) {
+    proctex::noise::sample_slice_into(noise, slice, threads, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetLabel("gradient 3D slice 1024x1024, " + std::to_string(threads) + " threads");
+  report(state, out.size());
+}
+BENCHMARK(BM_slice_1024)->Arg(1)->Arg(0)->UseRealTime();
 
 }  // namespace
 

@@ -4,13 +4,17 @@
 # bits, so the compiler may not fuse a*b+c into an FMA in one build and not in another.
 # No -march=native: the shipped binary runs anywhere x86-64; AVX2 and AVX-512 kernels are compiled
 # separately (proctex_isa_flags) and chosen at run time.
+# -fno-semantic-interposition: with -fPIC (the libraries also link into the Python module) GCC
+# would otherwise assume any exported function may be replaced at load time and stop inlining
+# it; nothing in proctex is meant to be interposed.
 # -Wno-restrict: GCC 12 reports std::string concatenation ("literal" + std::string) as
 # overlapping memcpy at -O2 and above, a false positive (GCC bug 105651).
 add_library(proctex_options INTERFACE)
 target_compile_options(proctex_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
-  -ffp-contract=off -fno-math-errno -fno-trapping-math)
+  -ffp-contract=off -fno-math-errno -fno-trapping-math
+  $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_include_directories(proctex_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 # Flags for the per-instruction-set kernel builds. -O3 (as release) even in debug builds: at -O0 those objects

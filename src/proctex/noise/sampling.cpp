@@ -8,10 +8,15 @@
 namespace proctex::noise {
 
 std::vector<float> sample_slice(const Noise& noise, const Slice& slice, int threads) {
+  std::vector<float> out(static_cast<std::size_t>(slice.width) * static_cast<std::size_t>(slice.height));
+  sample_slice_into(noise, slice, threads, out.data());
+  return out;
+}
+
+void sample_slice_into(const Noise& noise, const Slice& slice, int threads, float* out) {
   const std::size_t w = static_cast<std::size_t>(slice.width);
   const std::size_t count = w * static_cast<std::size_t>(slice.height);
   const int dims = noise.dims();
-  std::vector<float> out(count);
   // Chunk by chunk, each chunk's coordinates made where they are used: full-size coordinate
   // planes would be fresh memory the kernel must zero, twice the output's size or more.
   constexpr std::size_t kChunk = 4096;
@@ -28,9 +33,8 @@ std::vector<float> sample_slice(const Noise& noise, const Slice& slice, int thre
       if (++i == w) i = 0, ++j;
     }
     const float* c[4] = {coords[0], coords[1], coords[2], coords[3]};
-    noise.evaluate(end - begin, c, out.data() + begin);
+    noise.evaluate(end - begin, c, out + begin);
   });
-  return out;
 }
 
 ValueStats value_stats(const float* values, std::size_t count) {

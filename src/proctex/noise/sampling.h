@@ -19,6 +19,8 @@ struct Slice {
 
 // Values of the slice, row by row; `threads` as in Noise::evaluate_parallel.
 std::vector<float> sample_slice(const Noise& noise, const Slice& slice, int threads);
+// The same into `out` (width * height floats), e.g. a NumPy array's memory.
+void sample_slice_into(const Noise& noise, const Slice& slice, int threads, float* out);
 
 struct ValueStats {
   double min = 0, max = 0, mean = 0, stddev = 0;

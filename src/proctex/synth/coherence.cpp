@@ -118,17 +118,23 @@ Coord best_candidate(const CoordMap& s, int x, int y, const LevelGrid& g, const 
                static_cast<std::uint16_t>(best / static_cast<std::uint32_t>(g.ew))};
 }
 
+// Four passes, one per parity of (x, y). A pixel's query reads its whole match window, which
+// holds pixels of its own parity two steps away, so each pass reads the map as it was before
+// the pass: otherwise a pixel would see a neighbour's new or old coordinate depending on which
+// thread got there first, and the result would depend on the number of threads.
 void correct(CoordMap& s, const LevelGrid& g, const MatchSpace& a, int threads) {
   static constexpr int kParities[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  CoordMap before = s;
   for (const auto& parity : kParities) {
     const int px = parity[0], py = parity[1];
     const std::size_t rows = static_cast<std::size_t>((g.height - py + 1) / 2);
     parallel_for_chunks(rows, 4, threads, [&](std::size_t begin, std::size_t end) {
       for (std::size_t r = begin; r < end; ++r) {
         const int y = 2 * static_cast<int>(r) + py;
-        for (int x = px; x < g.width; x += 2) s.at(x, y) = best_candidate(s, x, y, g, a);
+        for (int x = px; x < g.width; x += 2) s.at(x, y) = best_candidate(before, x, y, g, a);
       }
     });
+    before = s;
   }
 }
 

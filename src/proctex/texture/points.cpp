@@ -21,6 +21,12 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
       throw UserError("surface field '" + field.name + "' needs " + std::to_string(points.size()) +
                       " values (one per point), got " + std::to_string(field.values.size()));
   }
+  if (!options.normals.empty() && options.normals.size() != points.size())
+    throw UserError("the normals need one per point: " + std::to_string(points.size()) + ", got " +
+                    std::to_string(options.normals.size()));
+  if (!options.uvs.empty() && options.uvs.size() != points.size())
+    throw UserError("the uv coordinates need one per point: " + std::to_string(points.size()) + ", got " +
+                    std::to_string(options.uvs.size()));
   std::vector<std::array<float, 4>> colors(points.size());
   EvaluatorOptions evaluator_options;
   evaluator_options.max_iterations = options.max_iterations;
@@ -30,12 +36,14 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
   parallel_for_chunks(points.size(), kChunk, options.threads, [&](std::size_t begin, std::size_t end) {
     Evaluator evaluator(texture, parameters, evaluator_options);
     const std::size_t count = end - begin;
-    std::vector<float> planes(count * 8);
+    std::vector<float> planes(count * 13);
     float* x = planes.data();
     float* y = x + count;
     float* z = y + count;
     float* rgba[4] = {z + count, z + 2 * count, z + 3 * count, z + 4 * count};
     float* opacity = z + 5 * count;
+    float* n[3] = {z + 6 * count, z + 7 * count, z + 8 * count};
+    float* uv[2] = {z + 9 * count, z + 10 * count};
     for (std::size_t i = 0; i < count; ++i) {
       x[i] = points[begin + i][0];
       y[i] = points[begin + i][1];
@@ -48,6 +56,16 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
     batch.P[2] = z;
     batch.uv[0] = x;
     batch.uv[1] = y;
+    if (!options.normals.empty()) {
+      for (std::size_t i = 0; i < count; ++i)
+        for (int a = 0; a < 3; ++a) n[a][i] = options.normals[begin + i][static_cast<std::size_t>(a)];
+      for (int a = 0; a < 3; ++a) batch.N[a] = n[a];
+    }
+    if (!options.uvs.empty()) {
+      for (std::size_t i = 0; i < count; ++i)
+        for (int a = 0; a < 2; ++a) uv[a][i] = options.uvs[begin + i][static_cast<std::size_t>(a)];
+      for (int a = 0; a < 2; ++a) batch.uv[a] = uv[a];
+    }
     std::vector<vm::FieldInput> fields;
     for (const PointField& field : options.fields)
       fields.push_back({field.name, field.values.data() + begin});

@@ -1,7 +1,7 @@
 #pragma once
 // Evaluating a texture at a list of points (`proctex bake --points`): P = the point, Pref = P,
-// uv = (x, y), N = (0, 0, 1), surface fields as PointOptions::fields gives them. There are no
-// pixel quads, so derivatives are 0.
+// uv = (x, y) and N = (0, 0, 1) unless PointOptions gives them, surface fields as
+// PointOptions::fields gives them. There are no pixel quads, so derivatives are 0.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -26,6 +26,10 @@ struct PointOptions {
   // Surface fields by name (Texture::field_inputs()); a field of the texture not listed reads 0,
   // one the texture lacks is ignored. Each needs one value per point (else UserError).
   std::vector<PointField> fields;
+  // The normal and the surface parameters per point; empty: the defaults above. When given,
+  // one per point (else UserError).
+  std::vector<std::array<float, 3>> normals;
+  std::vector<std::array<float, 2>> uvs;
 };
 
 // RGBA per point (alpha times opacity, as bake()).

@@ -1,0 +1,20 @@
+#pragma once
+// The parts of the _proctex extension module, one file each.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+namespace proctex::python {
+
+void register_noise(pybind11::module_& m);
+void register_texture(pybind11::module_& m);
+
+// "(3, 4)": an array's shape for messages.
+inline std::string shape_text(const pybind11::array& a) {
+  std::string s = "(";
+  for (pybind11::ssize_t d = 0; d < a.ndim(); ++d) s += (d ? ", " : "") + std::to_string(a.shape(d));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+}  // namespace proctex::python

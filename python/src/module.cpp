@@ -1,0 +1,13 @@
+// _proctex: the native part of the proctex Python package (python/proctex/__init__.py).
+#include <pybind11/pybind11.h>
+
+#include "bindings.h"
+#include "errors.h"
+
+PYBIND11_MODULE(_proctex, m) {
+  m.doc() = "proctex: procedural textures (noise, the PTL texture language) for NumPy";
+  proctex::python::register_errors(m);
+  pybind11::module_ noise = m.def_submodule("noise", "noise grids and point evaluation");
+  proctex::python::register_noise(noise);
+  proctex::python::register_texture(m);
+}

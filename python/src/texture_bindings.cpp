@@ -1,0 +1,181 @@
+// proctex.Texture in C++: compile once, set uniforms, bake to (h, w, 4) arrays and evaluate at
+// point arrays, with the GIL released while the VM runs.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "errors.h"
+#include "proctex/base/error.h"
+#include "proctex/image/image.h"
+#include "proctex/texture/bake.h"
+#include "proctex/texture/points.h"
+#include "proctex/texture/texture.h"
+#include "proctex/vm/parameter_values.h"
+
+namespace py = pybind11;
+
+namespace proctex::python {
+
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+// Raises proctex.CompileError with the formatted diagnostics as its message and each one as a
+// dict in .diagnostics.
+[[noreturn]] void raise_compile_error(const texture::CompileResult& result) {
+  py::list diagnostics;
+  for (const Diagnostic& d : result.diagnostics) {
+    py::dict item;
+    item["file"] = result.file_name;
+    item["line"] = d.loc.line;
+    item["column"] = d.loc.column;
+    item["severity"] = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "note";
+    item["message"] = d.message;
+    diagnostics.append(item);
+  }
+  py::object error = compile_error_type()(result.formatted());
+  error.attr("diagnostics") = diagnostics;
+  PyErr_SetObject(compile_error_type().ptr(), error.ptr());
+  throw py::error_already_set();
+}
+
+class PyTexture {
+ public:
+  explicit PyTexture(texture::CompileResult result) {
+    if (!result.texture) raise_compile_error(result);
+    texture_ = result.texture;
+    parameters_ = std::make_unique<vm::ParameterValues>(texture_->executable());
+  }
+
+  // {name: value}: a float, int or bool, or a list of them for vectors, matrices and arrays.
+  py::dict uniforms() const {
+    py::dict out;
+    const auto& params = texture_->program().params;
+    const auto& values = parameters_->all_bits();
+    for (std::size_t p = 0; p < params.size(); ++p) {
+      py::list components;
+      for (std::size_t c = 0; c < params[p].regs.size(); ++c) {
+        const std::uint32_t bits = values[p][c];
+        switch (texture_->program().regs[params[p].regs[c]].type) {
+          case ir::Type::Float: components.append(ir::bits_float(bits)); break;
+          case ir::Type::Int: components.append(static_cast<std::int32_t>(bits)); break;
+          case ir::Type::Bool: components.append(bits != 0); break;
+        }
+      }
+      out[py::str(params[p].name)] = components.size() == 1 ? components[0] : py::object(components);
+    }
+    return out;
+  }
+
+  void set(const py::kwargs& kw) {
+    for (const auto& [key, value] : kw) {
+      std::vector<double> numbers;
+      if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value)) {
+        for (const py::handle item : value) numbers.push_back(item.cast<double>());
+      } else {
+        numbers.push_back(value.cast<double>());
+      }
+      parameters_->set(std::string(py::str(key)), numbers);
+    }
+  }
+
+  py::array_t<float> bake(const py::object& size, const std::array<float, 4>& region, int spp, bool tileable,
+                          float time, int threads) const {
+    texture::BakeOptions options;
+    if (py::isinstance<py::int_>(size)) {
+      options.width = options.height = size.cast<int>();
+    } else {
+      const auto wh = size.cast<std::array<int, 2>>();
+      options.width = wh[0];
+      options.height = wh[1];
+    }
+    if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384)
+      throw UserError("size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                      ": each side must be from 1 to 16384");
+    for (float r : region)
+      if (!std::isfinite(r)) throw UserError("region: the corners must be finite numbers");
+    if (spp < 1 || spp > 64) throw UserError("spp " + std::to_string(spp) + ": must be from 1 to 64");
+    if (threads < 0) throw UserError("threads must be 0 (all) or more");
+    options.region = region;
+    options.spp = spp;
+    options.tileable = tileable;
+    options.time = time;
+    options.threads = threads;
+    auto image = std::make_unique<image::Image>();
+    {
+      py::gil_scoped_release release;
+      texture::bake_into(*texture_, *parameters_, options, *image);
+    }
+    // The array views the image's own pixels; the capsule frees them with the array.
+    image::Image* raw = image.release();
+    py::capsule owner(raw, [](void* p) { delete static_cast<image::Image*>(p); });
+    return py::array_t<float>({raw->height, raw->width, 4}, raw->pixels.data(), owner);
+  }
+
+  py::array_t<float> evaluate(const FloatArray& P, const py::object& N, const py::object& uv, float time,
+                              int threads) const {
+    if (P.ndim() != 2 || P.shape(1) != 3) throw UserError("P must be an (N, 3) array, got shape " + shape_text(P));
+    const std::size_t count = static_cast<std::size_t>(P.shape(0));
+    std::vector<std::array<float, 3>> points(count);
+    std::memcpy(points.data(), P.data(), count * sizeof(points[0]));
+    texture::PointOptions options;
+    options.time = time;
+    if (threads < 0) throw UserError("threads must be 0 (all) or more");
+    options.threads = threads;
+    if (!N.is_none()) {
+      const auto n = N.cast<FloatArray>();
+      if (n.ndim() != 2 || n.shape(1) != 3 || static_cast<std::size_t>(n.shape(0)) != count)
+        throw UserError("N must be an (N, 3) array like P, got shape " + shape_text(n));
+      options.normals.resize(count);
+      std::memcpy(options.normals.data(), n.data(), count * sizeof(options.normals[0]));
+    }
+    if (!uv.is_none()) {
+      const auto u = uv.cast<FloatArray>();
+      if (u.ndim() != 2 || u.shape(1) != 2 || static_cast<std::size_t>(u.shape(0)) != count)
+        throw UserError("uv must be an (N, 2) array, one row per point, got shape " + shape_text(u));
+      options.uvs.resize(count);
+      std::memcpy(options.uvs.data(), u.data(), count * sizeof(options.uvs[0]));
+    }
+    std::vector<std::array<float, 4>> colors;
+    {
+      py::gil_scoped_release release;
+      colors = texture::evaluate_points(*texture_, *parameters_, points, options);
+    }
+    py::array_t<float> out({static_cast<py::ssize_t>(count), py::ssize_t{4}});
+    std::memcpy(out.mutable_data(), colors.data(), count * sizeof(colors[0]));
+    return out;
+  }
+
+  std::string file_name() const { return texture_->file_name(); }
+
+ private:
+  std::shared_ptr<const texture::Texture> texture_;
+  std::unique_ptr<vm::ParameterValues> parameters_;
+};
+
+}  // namespace
+
+void register_texture(py::module_& m) {
+  py::class_<PyTexture>(m, "_Texture")
+      .def_static("compile", [](const std::string& source, const std::string& name) {
+        return PyTexture(texture::Texture::compile(source, name));
+      })
+      .def_static("load", [](const std::string& path) { return PyTexture(texture::Texture::load(path)); })
+      .def_property_readonly("uniforms", &PyTexture::uniforms)
+      .def_property_readonly("file_name", &PyTexture::file_name)
+      .def("set", &PyTexture::set)
+      .def("bake", &PyTexture::bake, py::arg("size"), py::arg("region"), py::arg("spp"), py::arg("tileable"),
+           py::arg("time"), py::arg("threads"))
+      .def("evaluate", &PyTexture::evaluate, py::arg("P"), py::arg("N"), py::arg("uv"), py::arg("time"),
+           py::arg("threads"));
+}
+
+}  // namespace proctex::python

@@ -14,7 +14,7 @@ class GrayScottReaction final : public RowReaction {
  public:
   explicit GrayScottReaction(detail::GrayScottConstants k)
       : k_(k), kernels_(detail::row_kernels(active_isa())) {}
-  void react(const detail::ReactRow& row) override { kernels_.gray_scott(row, k_); }
+  void react(const ReactRow& row) override { kernels_.gray_scott(row, k_); }
   bool fuses_diffusion() const override { return true; }
 
  private:

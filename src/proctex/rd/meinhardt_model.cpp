@@ -13,7 +13,7 @@ class MeinhardtReaction final : public RowReaction {
  public:
   explicit MeinhardtReaction(detail::MeinhardtConstants k)
       : k_(k), kernels_(detail::row_kernels(active_isa())) {}
-  void react(const detail::ReactRow& row) override { kernels_.meinhardt(row, k_); }
+  void react(const ReactRow& row) override { kernels_.meinhardt(row, k_); }
   bool fuses_diffusion() const override { return true; }
 
  private:

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "proctex/image/image.h"
-#include "proctex/rd/detail/rows.h"
 #include "proctex/rd/domain.h"
 #include "proctex/rd/grid.h"
+#include "proctex/rd/react_row.h"
 
 namespace proctex::rd {
 
@@ -25,7 +25,7 @@ struct Param {
 class RowReaction {
  public:
   virtual ~RowReaction() = default;
-  virtual void react(const detail::ReactRow& row) = 0;
+  virtual void react(const ReactRow& row) = 0;
   // True when react() can work out the plain 5-point diffusion term itself (ReactRow::fused).
   virtual bool fuses_diffusion() const { return false; }
 };

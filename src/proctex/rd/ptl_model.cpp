@@ -38,7 +38,7 @@ class PtlReaction final : public RowReaction {
     }
   }
 
-  void react(const detail::ReactRow& row) override {
+  void react(const ReactRow& row) override {
     const auto n = static_cast<std::size_t>(row.width);
     if (scratch_.size() < n * 6) scratch_.resize(n * 6);
     float* x = scratch_.data();

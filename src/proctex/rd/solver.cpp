@@ -25,8 +25,6 @@
 namespace proctex::rd {
 namespace {
 
-using detail::StencilWeights;
-
 std::string number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", v);
@@ -351,7 +349,7 @@ class Engine {
         const int r = t - j;
         if (r < b0 - (count - j) || r >= b1 + (count - j)) continue;
         const int p = physical(r);
-        detail::ReactRow react;
+        ReactRow react;
         react.width = width_;
         react.dt = plan_.dt;
         react.row = p;

@@ -1,6 +1,6 @@
 #pragma once
 // Explicit Euler on a regular grid, as on the seed's slides: C(t + dt) = C(t) + dt (M * C + R),
-// with M the diffusion stencil (detail/rows.h) and R the model's reaction.
+// with M the diffusion stencil (react_row.h, detail/rows.h) and R the model's reaction.
 //
 // Numerics:
 //  - Boundaries wrap (periodic) or mirror the grid at its edges (zero flux).

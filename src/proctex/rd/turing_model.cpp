@@ -13,7 +13,7 @@ class TuringReaction final : public RowReaction {
  public:
   explicit TuringReaction(detail::TuringConstants k)
       : k_(k), kernels_(detail::row_kernels(active_isa())) {}
-  void react(const detail::ReactRow& row) override { kernels_.turing(row, k_); }
+  void react(const ReactRow& row) override { kernels_.turing(row, k_); }
   bool fuses_diffusion() const override { return true; }
 
  private:

@@ -8,19 +8,11 @@
 #include <cstdint>
 
 #include "proctex/rd/grid.h"
+#include "proctex/rd/react_row.h"
 
 namespace proctex::rd::detail {
 
-// The 9-point stencil of div(D grad C) for a constant tensor D, in pairwise form:
-// lap = wx (C[x-1] + C[x+1] - 2C) + wy (C[y-1] + C[y+1] - 2C)
-//     + wd1 (C[x+1,y+1] + C[x-1,y-1] - 2C) + wd2 (C[x+1,y-1] + C[x-1,y+1] - 2C),
-// with y counting rows downwards and each weight already divided by h^2. Because every pair of
-// cells exchanges through one symmetric weight, the scheme conserves mass; a diffusion map
-// scales a pair's weight by the mean of the two cells' scales, which keeps that property.
-struct StencilWeights {
-  float wx = 0.0f, wy = 0.0f, wd1 = 0.0f, wd2 = 0.0f;
-  bool diagonal() const { return wd1 != 0.0f || wd2 != 0.0f; }
-};
+using rd::StencilWeights;  // public: the Model interface's rows carry them (react_row.h)
 
 struct DiffuseRow {
   int width = 0;
@@ -35,25 +27,7 @@ struct DiffuseRow {
   const float* map_down = nullptr;
 };
 
-// One row of a reaction: out = mid + dt (lap + R(mid, cell data)), species by species.
-// The diffusion term comes precomputed in `lap`, or, when `fused`, the reaction kernel works
-// it out itself from up/mid/down with the plain 5-point weights w[s] (no diagonal terms, no
-// map): one pass over the row instead of three, which is most of the built-in models' speed.
-struct ReactRow {
-  int width = 0;
-  float dt = 0.0f;
-  bool fused = false;
-  const float* up[kMaxSpecies] = {};    // padded rows y-1, y, y+1
-  const float* mid[kMaxSpecies] = {};
-  const float* down[kMaxSpecies] = {};
-  StencilWeights w[kMaxSpecies];
-  const float* lap[kMaxSpecies] = {};   // [0, width); when not fused
-  float* out[kMaxSpecies] = {};         // [0, width)
-  const float* cell[2] = {};           // the model's per-cell data for this row, [0, width)
-  int row = 0;                         // the physical row (0 on a surface)
-  std::size_t first = 0;               // the domain's index of the row's first cell
-  float time = 0.0f;                   // simulated time at the start of the step
-};
+using rd::ReactRow;
 
 // The diffusion terms of a span of a surface's cells, from a padded neighbour table (ELL layout:
 // plane k holds every cell's k-th neighbour, unused slots pointing at the cell itself with

@@ -29,10 +29,12 @@ add_executable(proctex
   synth_command.cpp
   synth_surface.cpp
   synth_score_command.cpp
-  texture_loading.cpp)
+  texture_loading.cpp
+  version_text.cpp)
 target_link_libraries(proctex PRIVATE proctex::glsl proctex::render proctex::rd proctex::synth proctex::surface proctex::mesh proctex::texture proctex::noise proctex::image proctex::base
   CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus proctex_options)
 target_include_directories(proctex PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(proctex PRIVATE PROCTEX_VERSION="${PROJECT_VERSION}")
 
 # The live editor's HTTP server (Debian's cpp-httplib) and the page it serves, bundled from web/
 # into the build directory when Node.js and web/node_modules are there (scripts/setup).

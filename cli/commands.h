@@ -3,6 +3,8 @@
 // callback throws proctex::UserError for bad input; main() turns that into one line on stderr
 // and exit status 2.
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
 
 namespace proctex::cli {
 
@@ -13,6 +15,11 @@ void add_run_ir_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_glsl_command(CLI::App& app);
 void add_serve_command(CLI::App& app);
+// The editor page `proctex serve` serves: $PROCTEX_WEB_DIR, else an installed program's
+// P/share/proctex/web, else the build's bundle.
+std::filesystem::path web_directory();
+// `proctex --version`: the version and where the program found its companion files.
+std::string version_text();
 void add_info_command(CLI::App& app);
 void add_ir_command(CLI::App& app);
 void add_rd_command(CLI::App& app);

@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"proctex: procedural textures (noise, texture language, rendering)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "proctex 0.1.0");
+  app.set_version_flag("--version", proctex::cli::version_text);
   proctex::cli::add_noise_command(app);
   proctex::cli::add_spectrum_command(app);
   proctex::cli::add_bake_command(app);

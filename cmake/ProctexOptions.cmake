@@ -9,13 +9,17 @@
 # it; nothing in proctex is meant to be interposed.
 # -Wno-restrict: GCC 12 reports std::string concatenation ("literal" + std::string) as
 # overlapping memcpy at -O2 and above, a false positive (GCC bug 105651).
+# These flags are the build's own (BUILD_INTERFACE): a program using the installed package keeps
+# its own warnings and floating-point settings; it only needs C++20 and the include directory.
 add_library(proctex_options INTERFACE)
-target_compile_options(proctex_options INTERFACE
+target_compile_options(proctex_options INTERFACE $<BUILD_INTERFACE:
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   -ffp-contract=off -fno-math-errno -fno-trapping-math
-  $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
-target_include_directories(proctex_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+  $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>>)
+target_compile_features(proctex_options INTERFACE cxx_std_20)
+target_include_directories(proctex_options INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # Flags for the per-instruction-set kernel builds. -O3 (as release) even in debug builds: at -O0 those objects
 # would emit their own weak copies of small std:: helpers (std::max, std::sqrt), and the linker

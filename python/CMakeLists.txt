@@ -38,6 +38,9 @@ set(PROCTEX_PYTHON_SITE "lib/python3/dist-packages" CACHE STRING
   "where cmake --install puts the proctex package (relative to the prefix, or absolute)")
 install(TARGETS proctex_python LIBRARY DESTINATION ${PROCTEX_PYTHON_SITE}/proctex COMPONENT python)
 install(FILES ${PROCTEX_PYTHON_FILES} DESTINATION ${PROCTEX_PYTHON_SITE}/proctex COMPONENT python)
+# The companion files (base/companion_files.h) beside the extension, where it looks first.
+install(TARGETS proctex-mesh-import RUNTIME DESTINATION ${PROCTEX_PYTHON_SITE}/proctex COMPONENT python)
+install(TARGETS proctex_image_oiio LIBRARY DESTINATION ${PROCTEX_PYTHON_SITE}/proctex COMPONENT python)
 
 if(PROCTEX_BUILD_TESTS)
   add_test(NAME python.module

@@ -12,6 +12,7 @@
 // directory) is a proctex::UserError whose message starts with the path and says what is wrong.
 // Writes go through a temporary file, so a failed write leaves no file behind.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "proctex/image/image.h"
@@ -39,5 +40,9 @@ void check_writable_format(const std::filesystem::path& path);
 // byte order; format versions 1-3) directly, and JPEG and TIFF through OpenImageIO, loaded on
 // first use (detail/oiio_reader.h). Alpha is returned as stored (never premultiplied).
 Image read_image(const std::filesystem::path& path);
+
+// The OpenImageIO module read_image loads for JPEG and TIFF (libproctex_image_oiio.so): the first
+// companion place that holds it (base/companion_files.h); nothing when there is none.
+std::optional<std::filesystem::path> oiio_module_path();
 
 }  // namespace proctex::image

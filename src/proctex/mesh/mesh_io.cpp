@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "proctex/base/child_process.h"
+#include "proctex/base/companion_files.h"
 #include "proctex/base/error.h"
 #include "proctex/mesh/detail/merged_mesh.h"
 #include "proctex/mesh/detail/mesh_message.h"
@@ -33,6 +34,7 @@ namespace fs = std::filesystem;
 namespace {
 
 using detail::MergedMesh;
+
 
 // CPU seconds the importer may take: 5 and 1 more per MiB, several times what real meshes need
 // (a 100 MiB PLY takes a few seconds); a hostile file Assimp spins on fails that soon.
@@ -53,24 +55,11 @@ void check_readable(const fs::path& path) {
   if (in.peek() == std::ifstream::traits_type::eof()) throw mesh_error(path, "the file is empty");
 }
 
-// The helper program: $PROCTEX_MESH_IMPORT, else beside the running program (an installed
-// layout), else where the build put it.
-std::string import_helper() {
-  if (const char* given = std::getenv("PROCTEX_MESH_IMPORT"); given && *given) return given;
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = self.parent_path() / "proctex-mesh-import";
-    if (access(beside.c_str(), X_OK) == 0) return beside.string();
-  }
-  return PROCTEX_MESH_IMPORT_HELPER;
-}
-
 // Assimp runs in a process of its own (proctex-mesh-import): on hostile files it can abort
 // (ai_assert), crash or loop, which would take proctex down with it. What comes back is checked
 // again here (detail::receive).
 MergedMesh import_isolated(const fs::path& path, std::string_view memory, std::uint64_t bytes) {
-  const std::string helper = import_helper();
+  const std::string helper = import_helper_path().string();
   const std::vector<std::string> argv = memory.data() == nullptr
                                             ? std::vector<std::string>{helper, path.string()}
                                             : std::vector<std::string>{helper, "--stdin", path.string()};
@@ -131,6 +120,13 @@ TriangleMesh finish(MergedMesh merged, const fs::path& path) {
 }
 
 }  // namespace
+
+fs::path import_helper_path() {
+  constexpr const char* kImportHelper = "proctex-mesh-import";
+  if (const char* given = std::getenv("PROCTEX_MESH_IMPORT"); given && *given) return given;
+  if (auto found = find_companion(kImportHelper, PROCTEX_MESH_IMPORT_HELPER)) return *found;
+  throw UserError(missing_companion_message("cannot import meshes", kImportHelper, PROCTEX_MESH_IMPORT_HELPER));
+}
 
 TriangleMesh load_mesh(const fs::path& path) {
   check_readable(path);

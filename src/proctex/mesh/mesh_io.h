@@ -31,4 +31,9 @@ TriangleMesh load_mesh(const std::filesystem::path& path);
 // way in; a glTF's external buffers cannot be found this way).
 TriangleMesh load_mesh_from_memory(std::string_view bytes, const std::filesystem::path& name);
 
+// The Assimp helper program load_mesh starts (proctex-mesh-import): $PROCTEX_MESH_IMPORT, else
+// the first companion place that holds it (base/companion_files.h). UserError listing the places
+// looked in when there is none.
+std::filesystem::path import_helper_path();
+
 }  // namespace proctex::mesh

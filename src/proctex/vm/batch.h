@@ -1,6 +1,7 @@
 #pragma once
 // What the executors read and write: shading inputs and outputs for a batch of points, in
-// structure-of-arrays form (one array per component, one element per lane).
+// structure-of-arrays form (one array per component, one element per lane). Public API: the
+// batch type of texture::Evaluator, for programs that lay out their own points (docs/library.md).
 #include <cstddef>
 #include <cstdint>
 #include <functional>

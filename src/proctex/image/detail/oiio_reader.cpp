@@ -7,14 +7,19 @@
 #include <system_error>
 #include <vector>
 
+#include "proctex/base/companion_files.h"
 #include "proctex/base/error.h"
+
+#ifndef PROCTEX_OIIO_MODULE
+#error "PROCTEX_OIIO_MODULE must name the built module"
+#endif
 
 namespace proctex::image::detail {
 namespace fs = std::filesystem;
 
-namespace {
+inline constexpr const char* kModuleName = "libproctex_image_oiio.so";
 
-constexpr const char* kModuleName = "libproctex_image_oiio.so";
+namespace {
 
 struct Module {
   OiioReadFunction read = nullptr;
@@ -24,13 +29,8 @@ struct Module {
 const Module& module() {
   static const Module loaded = [] {
     Module m;
-    std::vector<fs::path> candidates;
+    const std::vector<fs::path> candidates = companion_candidates(kModuleName, PROCTEX_OIIO_MODULE);
     std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) candidates.push_back(exe.parent_path() / kModuleName);
-#ifdef PROCTEX_OIIO_MODULE
-    candidates.emplace_back(PROCTEX_OIIO_MODULE);
-#endif
     for (const fs::path& candidate : candidates) {
       if (!fs::exists(candidate, ec)) continue;
       // Never unloaded: OpenImageIO keeps global state for the life of the process.
@@ -44,7 +44,7 @@ const Module& module() {
       if (m.read) return m;
       m.problem = candidate.string() + " has no " + kOiioReadSymbol;
     }
-    if (m.problem.empty()) m.problem = std::string(kModuleName) + " was not found (build proctex)";
+    if (m.problem.empty()) m.problem = missing_companion_message("cannot load it", kModuleName, PROCTEX_OIIO_MODULE);
     return m;
   }();
   return loaded;
@@ -65,3 +65,11 @@ Image read_with_oiio(const fs::path& path) {
 }
 
 }  // namespace proctex::image::detail
+
+namespace proctex::image {
+
+std::optional<std::filesystem::path> oiio_module_path() {
+  return find_companion(detail::kModuleName, PROCTEX_OIIO_MODULE);
+}
+
+}  // namespace proctex::image

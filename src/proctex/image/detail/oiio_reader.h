@@ -2,7 +2,7 @@
 // The formats proctex only reads (JPEG, TIFF), through OpenImageIO, which is loaded the first
 // time one is read: OpenImageIO and the libraries Debian builds it with take 0.36 s to load, so
 // the program does not link it (see png.h). It lives in a module, libproctex_image_oiio.so,
-// looked for beside the executable, then where the build put it.
+// looked for in the companion places (base/companion_files.h).
 #include <filesystem>
 
 #include "proctex/image/image.h"

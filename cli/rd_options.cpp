@@ -143,8 +143,7 @@ void note_substeps(const rd::StepPlan& plan, float dt, const char* what) {
 }
 
 rd::Boundary parse_boundary(const std::string& text) {
-  if (text == "periodic") return rd::Boundary::Periodic;
-  if (text == "zero-flux") return rd::Boundary::ZeroFlux;
+  if (const auto boundary = rd::parse_boundary(text)) return *boundary;
   throw SettingError("boundary", "'" + text + "'", ": expected periodic or zero-flux");
 }
 

@@ -62,3 +62,14 @@ void main() {
 }
 """)
 print("rings at 3 points:\n", rings.evaluate(np.array([[0, 0, 0], [0.05, 0, 0], [0.1, 0, 0]], np.float32)))
+
+# %% Reaction-diffusion (Turk 1991): the chemicals after the run, one float32 array each.
+spots = proctex.rd.run(model="turing", size=(192, 128), seed=3)
+print(spots)  # proctex.rd.Chemicals(turing; a: (128, 192), b: (128, 192))
+b = spots["b"]
+save("tutorial_spots.png", (b - b.min()) / (b.max() - b.min()))
+
+# %% The same on a mesh's surface: one value per cell, with the cells' positions and normals.
+bunny = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "meshes", "bunny_res4.ply")
+on_bunny = proctex.rd.run(model="turing", mesh=bunny, cells=2000, seed=3)
+print("spots on the bunny:", on_bunny["b"].shape, "cells at", on_bunny.positions.shape)

@@ -5,6 +5,7 @@
     marble = proctex.Texture("examples/textures/marble.ptl")
     marble.set(Frequency=5)
     rgba = marble.bake(512)                                              # (512, 512, 4) float32
+    spots = proctex.rd.run(model="turing", size=128)                     # {"a": (128, 128), "b": ...}
 
 Errors are proctex.Error (a ValueError) with the messages of the `proctex` command; a texture
 that does not compile raises proctex.CompileError, whose .diagnostics lists each problem as a
@@ -13,9 +14,10 @@ dict (file, line, column, severity, message).
 import os as _os
 
 from . import _proctex
+from . import rd
 from ._proctex import CompileError, Error, noise
 
-__all__ = ["CompileError", "Error", "Texture", "noise"]
+__all__ = ["CompileError", "Error", "Texture", "noise", "rd"]
 
 
 class Texture:

@@ -9,6 +9,14 @@ namespace proctex::python {
 
 void register_noise(pybind11::module_& m);
 void register_texture(pybind11::module_& m);
+void register_rd(pybind11::module_& m);
+
+// A picture's or grid's size: an int (square) or (width, height), each side 1 to 16384, as the
+// command's --size; UserError naming `what` otherwise.
+struct Size2 {
+  int width = 0, height = 0;
+};
+Size2 image_size(const pybind11::object& size, const char* what);
 
 // "(3, 4)": an array's shape for messages.
 inline std::string shape_text(const pybind11::array& a) {

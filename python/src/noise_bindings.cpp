@@ -117,7 +117,7 @@ py::object points(const FloatArray& xyz, const NoiseArgs& a, bool gradient) {
     }
     n.evaluate_parallel(count, planes, values.mutable_data(), gradient ? g : nullptr, threads);
   }
-  if (!gradient) return std::move(values);
+  if (!gradient) return values;
   return py::make_tuple(values, grads.attr("T"));  // (N, D), a view of the planes
 }
 

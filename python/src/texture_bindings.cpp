@@ -28,25 +28,6 @@ namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
-// Raises proctex.CompileError with the formatted diagnostics as its message and each one as a
-// dict in .diagnostics.
-[[noreturn]] void raise_compile_error(const texture::CompileResult& result) {
-  py::list diagnostics;
-  for (const Diagnostic& d : result.diagnostics) {
-    py::dict item;
-    item["file"] = result.file_name;
-    item["line"] = d.loc.line;
-    item["column"] = d.loc.column;
-    item["severity"] = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "note";
-    item["message"] = d.message;
-    diagnostics.append(item);
-  }
-  py::object error = compile_error_type()(result.formatted());
-  error.attr("diagnostics") = diagnostics;
-  PyErr_SetObject(compile_error_type().ptr(), error.ptr());
-  throw py::error_already_set();
-}
-
 class PyTexture {
  public:
   explicit PyTexture(texture::CompileResult result) {
@@ -90,16 +71,9 @@ class PyTexture {
   py::array_t<float> bake(const py::object& size, const std::array<float, 4>& region, int spp, bool tileable,
                           float time, int threads) const {
     texture::BakeOptions options;
-    if (py::isinstance<py::int_>(size)) {
-      options.width = options.height = size.cast<int>();
-    } else {
-      const auto wh = size.cast<std::array<int, 2>>();
-      options.width = wh[0];
-      options.height = wh[1];
-    }
-    if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384)
-      throw UserError("size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
-                      ": each side must be from 1 to 16384");
+    const Size2 wh = image_size(size, "size");
+    options.width = wh.width;
+    options.height = wh.height;
     for (float r : region)
       if (!std::isfinite(r)) throw UserError("region: the corners must be finite numbers");
     if (spp < 1 || spp > 64) throw UserError("spp " + std::to_string(spp) + ": must be from 1 to 64");

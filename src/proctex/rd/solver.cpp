@@ -23,6 +23,12 @@
 #include "proctex/rd/detail/workspace_pool.h"
 
 namespace proctex::rd {
+
+std::optional<Boundary> parse_boundary(std::string_view name) {
+  if (name == "periodic") return Boundary::Periodic;
+  if (name == "zero-flux") return Boundary::ZeroFlux;
+  return std::nullopt;
+}
 namespace {
 
 std::string number(double v) {

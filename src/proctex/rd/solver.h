@@ -17,6 +17,8 @@
 //  - A simulation that produces a non-finite value stops with a UserError; no NaN is returned.
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string_view>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +29,9 @@
 namespace proctex::rd {
 
 enum class Boundary { Periodic, ZeroFlux };
+
+// "periodic" or "zero-flux"; nothing for any other name.
+std::optional<Boundary> parse_boundary(std::string_view name);
 
 struct Anisotropy {
   float ax = 1.0f, ay = 1.0f;  // diffusion scale along the rotated x and y axes

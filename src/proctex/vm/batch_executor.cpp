@@ -123,8 +123,8 @@ void BatchExecutor::State::load(const ShadingBatch& batch, std::size_t offset) {
   }
   for (std::size_t k = 0; k < d->fields.size(); ++k) {
     const ir::Reg r = d->fields[k].reg;  // always varying: it has a plane
-    if (const float* values = field_arrays[k]) {
-      std::memcpy(plane(r), values + offset, n * sizeof(float));
+    if (const float* field_values = field_arrays[k]) {
+      std::memcpy(plane(r), field_values + offset, n * sizeof(float));
     } else {
       detail::fill_plane(plane(r), 0, n);
     }

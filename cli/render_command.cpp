@@ -20,6 +20,7 @@
 #include "proctex/image/image_io.h"
 #include "proctex/render/renderer.h"
 #include "proctex/render/film.h"
+#include "proctex/render/object_scene.h"
 #include "proctex/render/scene.h"
 #include "proctex/render/scene_file.h"
 
@@ -42,78 +43,20 @@ std::string lower_extension(const std::filesystem::path& p) {
   return ext;
 }
 
-// The object on a ground plane under the default camera and light (the benchmark
-// framing: camera at (0, 3.2, -4.2), 40 degrees, light at (-5, 8, -6)).
-render::Scene object_scene(const RenderArgs& a) {
-  using render::Shape;
-  render::Scene scene;
-  scene.lights.push_back(render::Light{});
-  render::Object object;
-  object.texture = a.input;
-  object.parameters = a.settings;
-  object.name = a.object;
-  for (const std::string& text : a.fields) object.fields.push_back(parse_field(text));
-  float bottom = -1.0f;
-  if (a.object == "torus") {
-    object.shape.kind = Shape::Kind::Torus;
-    bottom = -object.shape.minor_radius;
-  } else if (a.object == "sphere") {
-    object.shape.kind = Shape::Kind::Sphere;
-  } else if (a.object == "plane") {
-    // A wall facing the camera, standing on the ground: the plane z = 0, where 2D textures
-    // (drawing in P.xy, like the seed's brick shader) show.
-    object.shape.kind = Shape::Kind::Plane;
-    object.shape.plane_size = 1.5f;
-    object.shape.plane_axis = 2;
-    bottom = -1.5f;
-  } else if (a.object == "box") {
-    object.shape.kind = Shape::Kind::Box;
-    object.shape.half_size = vec3(0.8f, 0.8f, 0.8f);
-    object.transform = Affine::rotate(vec3(0, 1, 0), 30.0f);
-    bottom = -0.8f;
-  } else if (a.object == "cylinder") {
-    object.shape.kind = Shape::Kind::Cylinder;
-    object.shape.radius = 0.7f;
-    object.shape.height = 1.6f;
-    bottom = -0.8f;
-  } else if (a.object == "vase") {
-    object.shape.kind = Shape::Kind::Lathe;  // the built-in vase profile
-    // The profile is about 1.04 tall, standing on y = 0: 2.5 tall, centred on the origin.
-    object.transform = Affine::translate(vec3(0.0f, -1.2f, 0.0f)) * Affine::scale(vec3(2.4f, 2.4f, 2.4f));
-    bottom = -1.2f;
-  } else {
-    if (!std::filesystem::exists(a.object))
-      throw UserError("--object " + a.object +
-                      ": neither a shape (torus, sphere, plane, vase, box, cylinder) nor an existing "
-                      "mesh file");
-    object.shape.kind = Shape::Kind::Mesh;
-    object.shape.mesh_path = a.object;
-    object.shape.fit_mesh = true;
-  }
-  scene.objects.push_back(object);
-  {
-    render::Object ground;
-    ground.name = "ground";
-    ground.shape.kind = Shape::Kind::Plane;
-    ground.shape.plane_size = 0.0f;  // unbounded: it meets the horizon
-    ground.transform = Affine::translate(vec3(0.0f, bottom, 0.0f));
-    ground.material.color = vec3(0.55f, 0.55f, 0.5f);
-    ground.material.specular = 0.0f;
-    scene.objects.push_back(ground);
-  }
+// `proctex render TEX.ptl --object NAME`: render::object_scene with the --field sources.
+render::Scene texture_scene(const RenderArgs& a) {
+  render::Scene scene = render::object_scene(a.input, a.object, a.settings);
+  for (const std::string& text : a.fields) scene.objects[0].fields.push_back(parse_field(text));
   return scene;
 }
 
 render::Settings::ToneMap parse_tone_map(const std::string& text) {
-  if (text == "clamp") return render::Settings::ToneMap::Clamp;
-  if (text == "reinhard") return render::Settings::ToneMap::Reinhard;
+  if (const auto tone_map = render::parse_tone_map(text)) return *tone_map;
   throw UserError("--tone-map '" + text + "': expected clamp or reinhard");
 }
 
 render::Settings::Filter parse_filter(const std::string& text) {
-  if (text == "gaussian") return render::Settings::Filter::Gaussian;
-  if (text == "mitchell") return render::Settings::Filter::Mitchell;
-  if (text == "box") return render::Settings::Filter::Box;
+  if (const auto filter = render::parse_filter(text)) return *filter;
   throw UserError("--filter '" + text + "': expected gaussian, mitchell or box");
 }
 
@@ -165,7 +108,7 @@ void run_render(const RenderArgs& a) {
                                 "objects, their parameters and fields itself");
     scene = render::load_scene(a.input);
   } else {
-    scene = object_scene(a);
+    scene = texture_scene(a);
   }
   // Compile every texture once here, as bake and rd do: a program with errors gets the
   // compiler's messages and exit status 1, and warnings are printed.

@@ -25,10 +25,12 @@ pybind11_add_module(proctex_python MODULE
   src/errors.cpp
   src/noise_bindings.cpp
   src/texture_bindings.cpp
-  src/rd_bindings.cpp)
+  src/rd_bindings.cpp
+  src/render_bindings.cpp
+  src/synth_bindings.cpp)
 set_target_properties(proctex_python PROPERTIES OUTPUT_NAME _proctex
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/proctex)
-target_link_libraries(proctex_python PRIVATE proctex::rd proctex::surface proctex::mesh proctex::texture
+target_link_libraries(proctex_python PRIVATE proctex::render proctex::synth proctex::rd proctex::surface proctex::mesh proctex::texture
   proctex::noise proctex::image proctex::base proctex_options)
 # The package's Python files beside the extension, copied when they change.
 file(GLOB PROCTEX_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proctex/*.py)

@@ -73,3 +73,15 @@ save("tutorial_spots.png", (b - b.min()) / (b.max() - b.min()))
 bunny = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "meshes", "bunny_res4.ply")
 on_bunny = proctex.rd.run(model="turing", mesh=bunny, cells=2000, seed=3)
 print("spots on the bunny:", on_bunny["b"].shape, "cells at", on_bunny.positions.shape)
+
+# %% Render a texture on an object (or a whole scene file) to a linear RGB array; display=True
+# gives the PNG's colours (exposure, tone map, sRGB).
+torus = proctex.render(marble, object="torus", size=(256, 192), spp=2, display=True)
+save("tutorial_torus.png", torus)
+
+# %% Texture synthesis: more of an exemplar (a file, or an array of your own), with the map of
+# which exemplar pixel each output pixel copies, for companion maps (height, roughness).
+exemplars = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "exemplars")
+stone, where = proctex.synth(os.path.join(exemplars, "stone.png"), (192, 128), seed=2, coords=True)
+save("tutorial_stone.png", stone)
+print("synthesised", stone.shape, "from exemplar pixels like", where[0, 0])

@@ -6,18 +6,21 @@
     marble.set(Frequency=5)
     rgba = marble.bake(512)                                              # (512, 512, 4) float32
     spots = proctex.rd.run(model="turing", size=128)                     # {"a": (128, 128), "b": ...}
+    torus = proctex.render(marble, object="torus", size=256)             # (256, 256, 3) linear RGB
+    more = proctex.synth("examples/exemplars/stone.png", size=256)       # (256, 256, channels)
 
 Errors are proctex.Error (a ValueError) with the messages of the `proctex` command; a texture
 that does not compile raises proctex.CompileError, whose .diagnostics lists each problem as a
 dict (file, line, column, severity, message).
 """
 import os as _os
+import tempfile as _tempfile
 
 from . import _proctex
 from . import rd
 from ._proctex import CompileError, Error, noise
 
-__all__ = ["CompileError", "Error", "Texture", "noise", "rd"]
+__all__ = ["CompileError", "Error", "Texture", "noise", "rd", "render", "synth"]
 
 
 class Texture:
@@ -31,8 +34,10 @@ class Texture:
         text = str(source_or_path)
         if "\n" not in text and _os.path.isfile(text):
             self._native = _proctex._Texture.load(text)
+            self._path, self._source = text, None
         else:
             self._native = _proctex._Texture.compile(text, name or "<string>")
+            self._path, self._source = None, text
         if uniforms:
             self.set(**uniforms)
 
@@ -60,3 +65,62 @@ class Texture:
 
     def __repr__(self):
         return f"proctex.Texture({self._native.file_name!r})"
+
+
+def _setting_text(name, value):
+    """NAME=VALUE as `--set` takes it; floats written so that they read back exactly."""
+    items = value if isinstance(value, (list, tuple)) else [value]
+    return name + "=" + ",".join(repr(float(v)) if not isinstance(v, bool) else str(int(v)) for v in items)
+
+
+def render(scene_or_texture, object=None, size=None, spp=None, filter=None, max_depth=None, exposure=None,
+           tone_map=None, time=0.0, threads=0, aovs=False, display=False, **uniforms):
+    """Renders as `proctex render` does and returns the image as an (h, w, 3) float32 array.
+
+    scene_or_texture: a scene file (.toml), a texture file (.ptl), or a proctex.Texture (its
+    current uniforms are used). A texture is shown on `object` (torus, sphere, plane, box,
+    cylinder, vase or a mesh file) under the command's camera and light; uniforms may also be
+    given as keywords. size, spp, filter, max_depth, exposure and tone_map override the scene's
+    settings. The colour is linear (what .exr output holds); display=True applies the exposure,
+    the tone map and the sRGB encoding (what .png output holds, before rounding to 8 bits).
+    aovs=True returns {"color", "normal", "depth", "albedo"} instead.
+    """
+    settings = []
+    temporary = None
+    if isinstance(scene_or_texture, Texture):
+        texture = scene_or_texture
+        settings = [_setting_text(k, v) for k, v in texture.uniforms.items()]
+        if texture._path is not None:
+            path = texture._path
+        else:  # compiled from source: the renderer reads textures from files
+            temporary = _tempfile.NamedTemporaryFile("w", suffix=".ptl", delete=False)
+            temporary.write(texture._source)
+            temporary.close()
+            path = temporary.name
+    else:
+        path = _os.fspath(scene_or_texture)
+    settings += [_setting_text(k, v) for k, v in uniforms.items()]
+    try:
+        return _proctex._render(path, object if object is None else _os.fspath(object), settings, size, spp,
+                                filter, max_depth, exposure, tone_map, float(time), int(threads), bool(aovs),
+                                bool(display))
+    finally:
+        if temporary is not None:
+            _os.unlink(temporary.name)
+
+
+def synth(exemplar, size, method="coherence", levels=0, neighbourhood=0, search="tree", jitter=0.0, passes=2,
+          similar=2, tileable=False, seed=1, threads=0, coords=False):
+    """Example-based texture synthesis, as `proctex synth EXEMPLAR --size WxH`.
+
+    exemplar: an image file or an (h, w) or (h, w, channels) array (at least 32x32); size: an int
+    (square) or (width, height). Returns the new texture as an (h, w, channels) float32 array;
+    with coords=True also the (h, w, 2) int32 map of the exemplar pixel (x, y) each output pixel
+    shows (apply it to a companion map: companion[map[..., 1], map[..., 0]]).
+    The same options and seed give the command's output, for any number of threads.
+    """
+    if not isinstance(exemplar, str) and hasattr(exemplar, "__fspath__"):
+        exemplar = _os.fspath(exemplar)
+    image, where = _proctex._synth(exemplar, size, str(method), int(levels), int(neighbourhood), str(search),
+                                   float(jitter), int(passes), int(similar), bool(tileable), int(seed), int(threads))
+    return (image, where) if coords else image

@@ -83,15 +83,12 @@ class PyTexture {
     options.tileable = tileable;
     options.time = time;
     options.threads = threads;
-    auto image = std::make_unique<image::Image>();
+    image::Image image;
     {
       py::gil_scoped_release release;
-      texture::bake_into(*texture_, *parameters_, options, *image);
+      texture::bake_into(*texture_, *parameters_, options, image);
     }
-    // The array views the image's own pixels; the capsule frees them with the array.
-    image::Image* raw = image.release();
-    py::capsule owner(raw, [](void* p) { delete static_cast<image::Image*>(p); });
-    return py::array_t<float>({raw->height, raw->width, 4}, raw->pixels.data(), owner);
+    return image_array(std::move(image));
   }
 
   py::array_t<float> evaluate(const FloatArray& P, const py::object& N, const py::object& uv, float time,

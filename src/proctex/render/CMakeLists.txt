@@ -1,6 +1,7 @@
 add_library(proctex_render
   shapes.cpp
   lathe.cpp
+  object_scene.cpp
   scene_file.cpp
   film.cpp
   tessellate.cpp

@@ -80,9 +80,9 @@ void run_synth_on_mesh(const SynthArgs& a) {
   s.levels = a.options.levels > 0 ? a.options.levels : 4;
   s.neighbourhood = a.options.neighbourhood > 0 ? a.options.neighbourhood : 5;
   if (a.passes_given) s.passes = a.options.passes;
-  if (a.search == "tree") s.search = synth::Search::tree;
-  else if (a.search == "exhaustive") s.search = synth::Search::exhaustive;
-  else throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  const auto search = synth::parse_search(a.search);
+  if (!search) throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  s.search = *search;
   if (a.similar_given) s.similar = a.options.similar;
   s.seed = a.options.seed;
   s.threads = a.options.threads;
@@ -97,12 +97,12 @@ void run_synth(SynthArgs& a) {
   const Size size = parse_size("--size", a.size);
   o.width = size.width;
   o.height = size.height;
-  if (a.method == "coherence") o.method = synth::Method::coherence;
-  else if (a.method == "wei-levoy") o.method = synth::Method::wei_levoy;
-  else throw UserError("--method " + a.method + ": unknown; give coherence or wei-levoy");
-  if (a.search == "tree") o.search = synth::Search::tree;
-  else if (a.search == "exhaustive") o.search = synth::Search::exhaustive;
-  else throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  const auto method = synth::parse_method(a.method);
+  if (!method) throw UserError("--method " + a.method + ": unknown; give coherence or wei-levoy");
+  o.method = *method;
+  const auto search = synth::parse_search(a.search);
+  if (!search) throw UserError("--search " + a.search + ": unknown; give exhaustive or tree");
+  o.search = *search;
   image::check_writable_format(a.output);
   if (!a.coords.empty()) image::check_writable_format(a.coords);
 

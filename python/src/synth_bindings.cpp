@@ -31,12 +31,12 @@ py::tuple synthesize(SynthRequest& r) {
   const Size2 size = image_size(r.size, "size");
   o.width = size.width;
   o.height = size.height;
-  if (r.method == "coherence") o.method = synth::Method::coherence;
-  else if (r.method == "wei-levoy") o.method = synth::Method::wei_levoy;
-  else throw UserError("method " + r.method + ": unknown; give coherence or wei-levoy");
-  if (r.search == "tree") o.search = synth::Search::tree;
-  else if (r.search == "exhaustive") o.search = synth::Search::exhaustive;
-  else throw UserError("search " + r.search + ": unknown; give exhaustive or tree");
+  const auto method = synth::parse_method(r.method);
+  if (!method) throw UserError("method " + r.method + ": unknown; give coherence or wei-levoy");
+  o.method = *method;
+  const auto search = synth::parse_search(r.search);
+  if (!search) throw UserError("search " + r.search + ": unknown; give exhaustive or tree");
+  o.search = *search;
   if (o.threads < 0) throw UserError("threads must be 0 (all) or more");
   std::string name = "exemplar";
   image::Image exemplar;

@@ -64,4 +64,16 @@ SynthResult synthesize(const image::Image& exemplar, const SynthOptions& options
   return result;
 }
 
+std::optional<Method> parse_method(std::string_view name) {
+  if (name == "coherence") return Method::coherence;
+  if (name == "wei-levoy") return Method::wei_levoy;
+  return std::nullopt;
+}
+
+std::optional<Search> parse_search(std::string_view name) {
+  if (name == "tree") return Search::tree;
+  if (name == "exhaustive") return Search::exhaustive;
+  return std::nullopt;
+}
+
 }  // namespace proctex::synth

@@ -4,6 +4,8 @@
 // colours, and any companion map, follow from them.
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string_view>
 
 #include "proctex/image/image.h"
 #include "proctex/synth/coord_map.h"
@@ -15,6 +17,10 @@ enum class Method {
   wei_levoy,  // Wei and Levoy (2000): scanline order, causal neighbourhoods, the reference
 };
 enum class Search { exhaustive, tree };
+
+// "coherence" or "wei-levoy"; "exhaustive" or "tree". Nothing for any other name.
+std::optional<Method> parse_method(std::string_view name);
+std::optional<Search> parse_search(std::string_view name);
 
 struct SynthOptions {
   int width = 0, height = 0;

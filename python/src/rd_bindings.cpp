@@ -5,7 +5,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,13 +60,13 @@ std::shared_ptr<const texture::Texture> reaction_texture(const std::string& reac
   return result.texture;
 }
 
-// The chemicals of `grid` as arrays of `shape` (they own copies of the planes).
-py::list planes_as_arrays(const rd::Grid& grid, const std::vector<py::ssize_t>& shape) {
+// The chemicals of `grid` as arrays of `shape`, each owning its plane (moved, not copied).
+py::list planes_as_arrays(rd::Grid& grid, const std::vector<py::ssize_t>& shape) {
   py::list out;
-  for (const std::vector<float>& plane : grid.planes) {
-    py::array_t<float> array(shape);
-    std::memcpy(array.mutable_data(), plane.data(), plane.size() * sizeof(float));
-    out.append(array);
+  for (std::vector<float>& plane : grid.planes) {
+    auto* owned = new std::vector<float>(std::move(plane));
+    py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<float>*>(p); });
+    out.append(py::array_t<float>(shape, owned->data(), owner));
   }
   return out;
 }

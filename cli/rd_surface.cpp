@@ -13,6 +13,7 @@
 #include "proctex/rd/cell_solver.h"
 #include "proctex/rd/colormap.h"
 #include "proctex/surface/cell_ply.h"
+#include "proctex/surface/direction_field.h"
 #include "proctex/surface/laplacian.h"
 #include "proctex/surface/pipeline.h"
 #include "proctex/surface/retile.h"
@@ -59,30 +60,13 @@ void write_retile(const RdArgs& a, const surface::CellGraph& cells, const std::v
 }  // namespace
 
 void check_direction_preset(const std::string& spec) {
-  const bool along = spec.starts_with("along-"), around = spec.starts_with("around-");
-  const char axis_name = spec.empty() ? '?' : spec.back();
-  if ((!along && !around) || spec.size() != (along ? 7u : 8u) || axis_name < 'x' || axis_name > 'z')
-    throw UserError("--direction " + spec + ": give along-x|y|z, around-x|y|z or a PTL texture with `out vec3 direction`");
+  // preset_directions refuses a non-preset before it looks at the cells, with the message.
+  if (!surface::is_direction_preset(spec)) surface::preset_directions(spec, {});
 }
 
 std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads) {
   if (is_texture(spec)) return direction_at_cells(*load_texture(spec), cells, threads);
-  check_direction_preset(spec);
-  const bool along = spec.starts_with("along-");
-  const char axis_name = spec.back();
-  Vec3f axis{};
-  axis[axis_name - 'x'] = 1.0f;
-  Vec3f lo = cells.sites[0].position, hi = lo;
-  for (const auto& s : cells.sites)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], s.position[c]), hi[c] = std::max(hi[c], s.position[c]);
-  const Vec3f centre = (lo + hi) * 0.5f;
-  std::vector<Vec3f> out(cells.size());
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const Vec3f d = along ? axis : cross(axis, cells.sites[i].position - centre);
-    const Vec3f n = cells.normals[i];
-    out[i] = normalize(d - n * dot(d, n));
-  }
-  return out;
+  return surface::preset_directions(spec, cells);
 }
 
 void run_rd_surface(const RdArgs& a, rd::Model& model) {

@@ -107,14 +107,20 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   if (std::filesystem::path(a.output).extension() != ".ply")
     throw UserError(a.output + ": on a mesh the output is the coloured points as a PLY file (give -o OUT.ply)");
   // Every option is checked before the (slower) points are made.
-  if (a.neighbourhood < 3 || a.neighbourhood > 15 || a.neighbourhood % 2 == 0)
-    throw UserError("--neighbourhood " + std::to_string(a.neighbourhood) + ": give an odd size from 3 to 15 on a surface");
-  if (a.passes < 1 || a.passes > 4) throw UserError("--passes " + std::to_string(a.passes) + ": give 1 to 4 on a surface");
-  if (a.similar < 0 || a.similar > 16) throw UserError("--similar " + std::to_string(a.similar) + ": give 0 to 16 on a surface");
-  if (a.levels < 1 || a.levels > 16) throw UserError("--levels " + std::to_string(a.levels) + ": give 1 to 16");
-  if (a.threads < 0) throw UserError("--threads " + std::to_string(a.threads) + ": must be 0 (all) or more");
-  if (a.vertices < 64 || a.vertices > (std::size_t{1} << 24))
-    throw UserError("--vertices " + std::to_string(a.vertices) + ": give 64 to 16777216");
+  synth::SurfaceSynthOptions options;
+  options.neighbourhood = a.neighbourhood;
+  options.search = a.search;
+  options.passes = a.passes;
+  options.similar = a.similar;
+  options.seed = a.seed;
+  options.threads = a.threads;
+  synth::check_surface_synth_options(options);
+  surface::HierarchyOptions hierarchy_options;
+  hierarchy_options.finest = a.vertices;
+  hierarchy_options.levels = a.levels;
+  hierarchy_options.seed = a.seed;
+  hierarchy_options.threads = a.threads;
+  surface::check_hierarchy_options(hierarchy_options);
   const bool keys_file = a.direction.ends_with(".toml");
   if (!keys_file && !a.direction.ends_with(".ptl") && !a.direction.ends_with(".ir")) check_direction_preset(a.direction);
   const std::vector<surface::DirectionKey> keys = keys_file ? read_keys(a.direction) : std::vector<surface::DirectionKey>{};
@@ -130,24 +136,12 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
     std::fprintf(stderr, "proctex: note: %s: %zu non-manifold edges are cut (points do not walk across them); e.g. %s\n",
                  a.mesh.c_str(), surface.nonmanifold_edges, surface.first_nonmanifold.c_str());
 
-  surface::HierarchyOptions hierarchy_options;
-  hierarchy_options.finest = a.vertices;
-  hierarchy_options.levels = a.levels;
-  hierarchy_options.seed = a.seed;
-  hierarchy_options.threads = a.threads;
   const surface::PointHierarchy hierarchy = surface::build_hierarchy(surface, hierarchy_options);
   const double points_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::vector<Vec3f> guide = keys_file ? std::vector<Vec3f>{} : direction_field(a.direction, hierarchy.levels[0], a.threads);
   const auto field = surface::hierarchy_directions(hierarchy, keys, guide, 40, a.threads);
   const auto sweep = surface::sweep_distances(hierarchy, field, 60, a.threads);
 
-  synth::SurfaceSynthOptions options;
-  options.neighbourhood = a.neighbourhood;
-  options.search = a.search;
-  options.passes = a.passes;
-  options.similar = a.similar;
-  options.seed = a.seed;
-  options.threads = a.threads;
   ProgressBar bar("synth");
   options.progress = [&bar](double share) { bar.update(static_cast<long long>(1000.0 * share), 1000); };
   const auto levels = synth::synthesize_on_surface(exemplar, hierarchy, field, sweep, options);

@@ -20,7 +20,7 @@ from . import _proctex
 from . import rd
 from ._proctex import CompileError, Error, noise
 
-__all__ = ["CompileError", "Error", "Texture", "noise", "rd", "render", "synth"]
+__all__ = ["CompileError", "Error", "SurfaceTexture", "Texture", "noise", "rd", "render", "synth"]
 
 
 class Texture:
@@ -109,18 +109,44 @@ def render(scene_or_texture, object=None, size=None, spp=None, filter=None, max_
             _os.unlink(temporary.name)
 
 
-def synth(exemplar, size, method="coherence", levels=0, neighbourhood=0, search="tree", jitter=0.0, passes=2,
-          similar=2, tileable=False, seed=1, threads=0, coords=False):
+class SurfaceTexture:
+    """A texture synthesised on a mesh's surface: .colours (n, channels) float32 at .positions
+    (n, 3), the finest level's points, with their .normals (n, 3)."""
+
+    def __init__(self, colours, positions, normals):
+        self.colours, self.positions, self.normals = colours, positions, normals
+
+    def __repr__(self):
+        return f"proctex.SurfaceTexture({self.colours.shape[0]} points, {self.colours.shape[1]} channels)"
+
+
+def synth(exemplar, size=None, method="coherence", levels=None, neighbourhood=None, search="tree", jitter=0.0,
+          passes=None, similar=None, tileable=False, seed=1, threads=0, coords=False, mesh=None, vertices=64000,
+          direction="along-y"):
     """Example-based texture synthesis, as `proctex synth EXEMPLAR --size WxH`.
 
     exemplar: an image file or an (h, w) or (h, w, channels) array (at least 32x32); size: an int
     (square) or (width, height). Returns the new texture as an (h, w, channels) float32 array;
     with coords=True also the (h, w, 2) int32 map of the exemplar pixel (x, y) each output pixel
     shows (apply it to a companion map: companion[map[..., 1], map[..., 0]]).
+    With mesh= (a file), the texture grows on the mesh's surface instead (Turk 2001, as
+    `proctex synth --mesh`): vertices points on the finest level, the exemplar's x following
+    direction (along-x|y|z or around-x|y|z); returns a SurfaceTexture.
+    Defaults of levels, neighbourhood, passes and similar are the command's for each case.
     The same options and seed give the command's output, for any number of threads.
     """
     if not isinstance(exemplar, str) and hasattr(exemplar, "__fspath__"):
         exemplar = _os.fspath(exemplar)
-    image, where = _proctex._synth(exemplar, size, str(method), int(levels), int(neighbourhood), str(search),
-                                   float(jitter), int(passes), int(similar), bool(tileable), int(seed), int(threads))
+    if mesh is not None:
+        if size is not None or coords or tileable or method != "coherence":
+            raise Error("size, coords, tileable and method are for images; on a mesh give vertices=")
+        return SurfaceTexture(*_proctex._synth_mesh(
+            exemplar, _os.fspath(mesh), int(vertices), str(direction), 4 if levels is None else int(levels),
+            5 if neighbourhood is None else int(neighbourhood), str(search), 1 if passes is None else int(passes),
+            8 if similar is None else int(similar), int(seed), int(threads)))
+    if size is None:
+        raise Error("give size= (or mesh= to grow the texture on a surface)")
+    image, where = _proctex._synth(exemplar, size, str(method), int(levels or 0), int(neighbourhood or 0),
+                                   str(search), float(jitter), 2 if passes is None else int(passes),
+                                   2 if similar is None else int(similar), bool(tileable), int(seed), int(threads))
     return (image, where) if coords else image

@@ -112,3 +112,38 @@ def test_synth_from_an_array_with_its_coordinates(examples):
 def test_errors_are_exceptions(examples, call, message):
     with pytest.raises(proctex.Error, match=message):
         call(examples)
+
+
+def test_synth_on_a_mesh_equals_the_command(examples, proctex_binary, tmp_path):
+    import subprocess
+    stone = os.path.join(examples, "exemplars", "stone.png")
+    bunny = os.path.join(examples, "meshes", "bunny_res4.ply")
+    mine = proctex.synth(stone, mesh=bunny, vertices=1500, seed=3, direction="around-y", threads=2)
+    out = tmp_path / "points.ply"
+    subprocess.run([proctex_binary, "synth", stone, "--mesh", bunny, "--vertices", "1500", "--seed", "3",
+                    "--direction", "around-y", "-o", str(out)], check=True, capture_output=True)
+    data = out.read_bytes()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    count = int(data[:end].split(b"element vertex ")[1].split()[0])
+    # x y z nx ny nz (float) red green blue (uchar) area (float): 31 bytes per point.
+    rows = np.frombuffer(data, dtype=np.dtype([("p", "<f4", 6), ("rgb", "u1", 3), ("area", "<f4")]),
+                         count=count, offset=end)
+    assert mine.colours.shape == (count, 3) and mine.positions.shape == (count, 3)
+    assert np.array_equal(mine.positions, rows["p"][:, :3]) and np.array_equal(mine.normals, rows["p"][:, 3:])
+    assert np.array_equal(np.round(np.clip(mine.colours, 0, 1) * 255).astype(np.uint8), rows["rgb"])
+    assert mine.colours.std(axis=0).min() > 0.02  # a texture, not one colour
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    ({"vertices": 10}, "give 64 to 16777216"),
+    ({"levels": 0}, "give 1 to 16"),
+    ({"neighbourhood": 4}, "odd size from 3 to 15"),
+    ({"passes": 9}, "give 1 to 4"),
+    ({"direction": "sideways"}, "along-x"),
+    ({"size": 64}, "are for images"),
+])
+def test_mesh_synth_errors(examples, kwargs, message):
+    stone = os.path.join(examples, "exemplars", "stone.png")
+    bunny = os.path.join(examples, "meshes", "bunny_res4.ply")
+    with pytest.raises(proctex.Error, match=message):
+        proctex.synth(stone, mesh=bunny, **kwargs)

@@ -1,7 +1,9 @@
 #include "proctex/surface/direction_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "proctex/base/error.h"
 #include "proctex/base/parallel.h"
@@ -112,6 +114,31 @@ std::vector<std::vector<Vec3f>> hierarchy_directions(const PointHierarchy& h, co
       if (dot(smoothed[i], smoothed[i]) == 0.0f) smoothed[i] = any_tangent(cells.normals[i]);
     out[static_cast<std::size_t>(l)] = std::move(smoothed);
     previous = out[static_cast<std::size_t>(l)];
+  }
+  return out;
+}
+
+bool is_direction_preset(std::string_view spec) {
+  const bool along = spec.starts_with("along-"), around = spec.starts_with("around-");
+  return (along || around) && spec.size() == (along ? 7u : 8u) && spec.back() >= 'x' && spec.back() <= 'z';
+}
+
+std::vector<Vec3f> preset_directions(std::string_view spec, const CellGraph& cells) {
+  if (!is_direction_preset(spec))
+    throw UserError("--direction " + std::string(spec) +
+                    ": give along-x|y|z, around-x|y|z or a PTL texture with `out vec3 direction`");
+  const bool along = spec.starts_with("along-");
+  Vec3f axis{};
+  axis[spec.back() - 'x'] = 1.0f;
+  Vec3f lo = cells.sites[0].position, hi = lo;
+  for (const auto& s : cells.sites)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], s.position[c]), hi[c] = std::max(hi[c], s.position[c]);
+  const Vec3f centre = (lo + hi) * 0.5f;
+  std::vector<Vec3f> out(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Vec3f d = along ? axis : cross(axis, cells.sites[i].position - centre);
+    const Vec3f n = cells.normals[i];
+    out[i] = normalize(d - n * dot(d, n));
   }
   return out;
 }

@@ -5,6 +5,7 @@
 // the field is carried to each finer level (new points start from their coarser neighbours) and
 // smoothed again. Singular points, which every field on a sphere has, are left where the
 // smoothing puts them: a vector whose neighbours cancel keeps its previous direction.
+#include <string_view>
 #include <vector>
 
 #include "proctex/base/vec.h"
@@ -21,6 +22,13 @@ struct DirectionKey {
 // `direction` with the normal's part removed and made unit; the zero vector when it lies (almost)
 // along the normal, so it says nothing about the tangent plane.
 Vec3f tangent_direction(const Vec3f& direction, const Vec3f& normal);
+
+// The named fields of `--direction`: "along-x|y|z" (the axis in each tangent plane) and
+// "around-x|y|z" (circling the axis through the centre of the cells' bounding box).
+bool is_direction_preset(std::string_view spec);
+// The preset's unit tangent vector at each cell; UserError, naming the spec and the choices, for
+// anything that is not a preset.
+std::vector<Vec3f> preset_directions(std::string_view spec, const CellGraph& cells);
 
 // `passes` Jacobi passes of smoothing on one level's cells; `fixed[i]` vectors stay. Vectors
 // start from `field` (zero: unknown). The same bits for any thread count.

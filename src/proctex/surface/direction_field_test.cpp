@@ -79,7 +79,9 @@ TEST(DirectionField, AGuideIsFollowedWhereItIsTangentAndFilledAtThePoles) {
   expect_unit_and_tangent(finest, field[0]);
   for (std::size_t i = 0; i < finest.size(); ++i) {
     const Vec3f t = tangent_direction(guide[i], finest.normals[i]);
-    if (dot(t, t) > 0.0f) ASSERT_GT(dot(field[0][i], t), 0.9999f) << i;
+    if (dot(t, t) > 0.0f) {
+      ASSERT_GT(dot(field[0][i], t), 0.9999f) << i;
+    }
   }
 }
 

@@ -8,9 +8,15 @@
 
 namespace proctex::surface {
 
-PointHierarchy build_hierarchy(const SurfaceMesh& mesh, const HierarchyOptions& options) {
+void check_hierarchy_options(const HierarchyOptions& options) {
   if (options.levels < 1 || options.levels > 16)
     throw UserError("--levels " + std::to_string(options.levels) + ": give 1 to 16");
+  if (options.finest < 64 || options.finest > (std::size_t{1} << 24))
+    throw UserError("--vertices " + std::to_string(options.finest) + ": give 64 to 16777216");
+}
+
+PointHierarchy build_hierarchy(const SurfaceMesh& mesh, const HierarchyOptions& options) {
+  check_hierarchy_options(options);
   PointHierarchy h;
   // Each level about 4x the one above: counts[l] = finest / 4^l, finest first.
   std::size_t count = options.finest;

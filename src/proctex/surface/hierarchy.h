@@ -32,7 +32,11 @@ struct PointHierarchy {
   int level_count() const { return static_cast<int>(counts.size()); }
 };
 
-// UserError when the coarsest level would hold fewer than 16 points, or for more than 16 levels.
+// UserError for levels outside 1..16 or a finest level outside 64..16777216 points (the
+// command's --levels and --vertices).
+void check_hierarchy_options(const HierarchyOptions& options);
+
+// UserError as check_hierarchy_options, and when the coarsest level would hold fewer than 16 points.
 PointHierarchy build_hierarchy(const SurfaceMesh& mesh, const HierarchyOptions& options);
 
 }  // namespace proctex::surface

@@ -103,14 +103,22 @@ LevelMesh mesh_of(const surface::CellGraph& cells) {
 
 }  // namespace
 
-std::vector<SurfaceSynthLevel> synthesize_on_surface(const image::Image& exemplar, const surface::PointHierarchy& h,
-                                                     const std::vector<std::vector<Vec3f>>& field,
-                                                     const std::vector<std::vector<float>>& sweep,
-                                                     const SurfaceSynthOptions& options) {
+void check_surface_synth_options(const SurfaceSynthOptions& options) {
   const int n = options.neighbourhood;
   if (n < 3 || n > 15 || n % 2 == 0)
     throw UserError("--neighbourhood " + std::to_string(n) + ": give an odd size from 3 to 15 on a surface");
   if (options.passes < 1 || options.passes > 4) throw UserError("--passes " + std::to_string(options.passes) + ": give 1 to 4 on a surface");
+  if (options.similar < 0 || options.similar > 16)
+    throw UserError("--similar " + std::to_string(options.similar) + ": give 0 to 16 on a surface");
+  if (options.threads < 0) throw UserError("--threads " + std::to_string(options.threads) + ": must be 0 (all) or more");
+}
+
+std::vector<SurfaceSynthLevel> synthesize_on_surface(const image::Image& exemplar, const surface::PointHierarchy& h,
+                                                     const std::vector<std::vector<Vec3f>>& field,
+                                                     const std::vector<std::vector<float>>& sweep,
+                                                     const SurfaceSynthOptions& options) {
+  check_surface_synth_options(options);
+  const int n = options.neighbourhood;
   const int levels = h.level_count();
   const Edges edges = exemplar_edges(exemplar);
   const std::vector<image::Image> pyramid = gaussian_pyramid(exemplar, levels, edges);

@@ -32,6 +32,11 @@ struct SurfaceSynthOptions {
   std::function<void(double)> progress;
 };
 
+// UserError, naming the option as the command does, for a neighbourhood that is not odd from 3
+// to 15, passes outside 1..4, similar outside 0..16 or negative threads. synthesize_on_surface
+// checks too; callers check first to fail before the slower points are made.
+void check_surface_synth_options(const SurfaceSynthOptions& options);
+
 struct SurfaceSynthLevel {
   std::vector<Coord> coords;  // per point of the level: its exemplar pixel at that pyramid level
   std::vector<float> colours; // per point, the exemplar's channels

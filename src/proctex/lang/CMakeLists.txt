@@ -2,6 +2,9 @@ add_library(proctex_lang
   compiler.cpp
   detail/token.cpp
   detail/lexer.cpp
+  detail/scanner.cpp
+  detail/preprocessor.cpp
+  detail/pp_expression.cpp
   detail/parser.cpp
   detail/parser_expr.cpp
   detail/types.cpp

@@ -31,6 +31,13 @@ CompileOutput compile(std::string_view source, std::string_view file_name, const
                      if (a.loc.line != b.loc.line) return a.loc.line < b.loc.line;
                      return a.loc.column < b.loc.column;
                    });
+  // A macro that uses its argument twice would report the argument's problem twice, at one place.
+  out.diagnostics.erase(std::unique(out.diagnostics.begin(), out.diagnostics.end(),
+                                    [](const Diagnostic& a, const Diagnostic& b) {
+                                      return a.severity == b.severity && a.loc.line == b.loc.line &&
+                                             a.loc.column == b.loc.column && a.message == b.message;
+                                    }),
+                        out.diagnostics.end());
   return out;
 }
 

@@ -73,12 +73,31 @@ TEST(Lexer, Preprocessor) {
 
 TEST(Lexer, PreprocessorErrors) {
   std::vector<Diagnostic> diags;
-  lex("#ifdef X\n#define F(x) x\nfloat a; # define\n#define A A B\nA", diags);
-  ASSERT_EQ(diags.size(), 3u);
-  EXPECT_EQ(diags[0].message, "unsupported preprocessor directive '#ifdef'");
-  EXPECT_EQ(diags[1].message, "function-like macros are not supported");
+  const auto t = lex("float a; # define\n#ifdef X\n#define F(x) x\n# define\nA", diags);
+  ASSERT_EQ(diags.size(), 2u);
+  EXPECT_EQ(diags[0].message, "'#' must start a preprocessor directive at the beginning of a line");
+  EXPECT_EQ(diags[0].loc.line, 1u);
+  EXPECT_EQ(diags[0].loc.column, 10u);
+  EXPECT_EQ(diags[1].message, "#if without #endif");
   EXPECT_EQ(diags[1].loc.line, 2u);
-  EXPECT_EQ(diags[2].loc.line, 3u);
+  // float a ; define, then the skipped #ifdef X group, then the end.
+  ASSERT_EQ(t.size(), 5u);
+}
+
+TEST(Lexer, MacrosDoNotExpandThemselves) {
+  // A's body names A: that A stays an identifier (its hide set holds A), so A expands once.
+  const auto t = lex_ok("#define A A B\n#define F(x) F(x) + x\nA F(1)");
+  std::vector<std::string_view> text;
+  for (const Token& token : t) text.push_back(token.text);
+  EXPECT_EQ(text, (std::vector<std::string_view>{"A", "B", "F", "(", "1", ")", "+", "1", ""}));
+  EXPECT_EQ(t[0].loc.line, 3u);   // body tokens: at the use
+  EXPECT_EQ(t[4].loc.column, 5u);  // argument tokens: where they are written
+}
+
+TEST(Lexer, SkippedGroupsReportNothing) {
+  const auto t = lex_ok("#if 0\n@ $ 08 1u sampler2D /* */\n#bogus\n#endif\nx");
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].text, "x");
 }
 
 TEST(Lexer, ExponentialMacrosStop) {

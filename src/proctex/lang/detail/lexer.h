@@ -1,6 +1,6 @@
 #pragma once
-// The lexer and PTL's small preprocessor: `#version` is accepted and ignored, `#define NAME body`
-// (object-like macros) and `#undef NAME` are expanded here, and any other directive is an error.
+// Source text to PTL's tokens: the scanner (scanner.h) run through the preprocessor
+// (preprocessor.h).
 #include <string_view>
 #include <vector>
 

@@ -19,7 +19,7 @@ namespace proctex::lang::detail {
   X(Amp, "&") X(Pipe, "|") X(Caret, "^") X(Shl, "<<") X(Shr, ">>") X(Assign, "=")    \
   X(PlusAssign, "+=") X(MinusAssign, "-=") X(StarAssign, "*=") X(SlashAssign, "/=")  \
   X(PercentAssign, "%=") X(AmpAssign, "&=") X(PipeAssign, "|=") X(CaretAssign, "^=") \
-  X(ShlAssign, "<<=") X(ShrAssign, ">>=")
+  X(ShlAssign, "<<=") X(ShrAssign, ">>=") X(Hash, "#")
 
 #define PROCTEX_LANG_KEYWORDS(X)                                                      \
   X(KwVoid, "void") X(KwBool, "bool") X(KwInt, "int") X(KwFloat, "float")            \
@@ -45,6 +45,7 @@ enum class Tok : std::uint8_t {
   Identifier,
   IntLiteral,
   FloatLiteral,
+  Invalid,  // what the scanner could not read (its ScannedToken carries the error); never parsed
 #define PROCTEX_LANG_TOK_ENUM(id, text) id,
   PROCTEX_LANG_PUNCTUATORS(PROCTEX_LANG_TOK_ENUM) PROCTEX_LANG_KEYWORDS(PROCTEX_LANG_TOK_ENUM)
 #undef PROCTEX_LANG_TOK_ENUM
@@ -56,6 +57,7 @@ struct Token {
   std::string_view text;      // the spelling (points into the source or a macro body)
   std::int64_t int_value = 0;  // IntLiteral
   double float_value = 0.0;    // FloatLiteral
+  bool starts_line = false;    // the first token on its source line (the scanner's; for directives)
 };
 
 // "';'", "identifier", "'vec3'", "end of file": for messages.

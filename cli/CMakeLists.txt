@@ -20,6 +20,7 @@ add_executable(proctex
   rd_surface.cpp
   rd_job.cpp
   field_options.cpp
+  frame_options.cpp
   output_options.cpp
   cell_textures.cpp
   render_command.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/frame_options.h"
 #include "cli/field_options.h"
 #include "cli/noise_options.h"
 #include "cli/output_options.h"
@@ -43,6 +44,8 @@ struct BakeArgs {
   std::string compression;
   int threads = 0;
   float time = 0.0f;
+  int frame = 0;
+  std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
   std::uint64_t max_iterations = 1'000'000;
 };
 
@@ -143,11 +146,12 @@ void run_bake(const BakeArgs& a) {
     throw UserError("--points prints values; it cannot be combined with -o");
   if (!a.output.empty()) write_options(a.compression, a.output);  // checked before the work
   const auto texture = load_texture(a.path);
+  const Size size = parse_size("--size", a.size);
   vm::ParameterValues parameters(texture->executable());
+  texture::bind_conventions(parameters, frame_inputs(size.width, size.height, a.time, a.frame, a.mouse));
   texture::apply_settings(parameters, a.settings);
   if (!a.points.empty()) return print_points(*texture, parameters, a);
 
-  const Size size = parse_size("--size", a.size);
   if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size);
   const std::vector<float> region = parse_floats("--region", a.region, 4, 4);
   texture::BakeOptions options;
@@ -184,7 +188,9 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
   CLI::Option* tileable =
       cmd->add_flag("--tileable", a.tileable, "set the input `tile` to the region's size");
   cmd->add_option("--threads", a.threads, "threads (0: all)")->capture_default_str();
-  cmd->add_option("--time", a.time, "the input `time`")->capture_default_str();
+  cmd->add_option("--time", a.time, "the input `time` (and u_time, iTime)")->capture_default_str();
+  cmd->add_option("--frame", a.frame, "the frame number (iFrame)")->capture_default_str();
+  cmd->add_option("--mouse", a.mouse, "X,Y: the mouse in pixels from the bottom left (u_mouse, iMouse)");
   cmd->add_option("--max-iterations", a.max_iterations,
                   "a loop running more iterations than this is an error")
       ->capture_default_str();

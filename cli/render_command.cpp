@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/field_options.h"
+#include "cli/frame_options.h"
 #include "cli/noise_options.h"
 #include "cli/output_options.h"
 #include "cli/progress.h"
@@ -35,6 +36,8 @@ struct RenderArgs {
   std::optional<float> exposure;
   int threads = 0;
   float time = 0.0f;
+  int frame = 0;
+  std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
 };
 
 std::string lower_extension(const std::filesystem::path& p) {
@@ -156,6 +159,12 @@ void run_render(const RenderArgs& a) {
     options.threads = a.threads;
     options.aovs = !aovs.empty();
     options.time = animation ? static_cast<float>(frame) / 24.0f : a.time;
+    // A turntable's frames are 1/24 s apart; a still has its --frame.
+    const texture::FrameInputs inputs = frame_inputs(scene.settings.width, scene.settings.height, options.time,
+                                                     animation ? frame : a.frame, a.mouse);
+    options.frame = inputs.frame;
+    options.time_delta = animation ? 1.0f / 24.0f : 0.0f;
+    options.mouse = inputs.mouse;
     std::filesystem::path out = a.output;
     if (animation) {
       // A turntable: the camera circles the look-at point once over the frames.
@@ -206,7 +215,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");
   cmd->add_option("--tone-map", a->tone_map, "clamp (default) or reinhard: how PNG colours over 1 show");
   add_compression_option(cmd, a->compression);
-  cmd->add_option("--time", a->time, "the textures' input `time`")->capture_default_str();
+  cmd->add_option("--time", a->time, "the textures' input `time` (and u_time, iTime)")->capture_default_str();
+  cmd->add_option("--frame", a->frame, "the frame number (iFrame); --frames sets it per frame")->capture_default_str();
+  cmd->add_option("--mouse", a->mouse, "X,Y: the mouse in pixels from the bottom left (u_mouse, iMouse)");
   cmd->add_option("--frames", a->frames, "A:B: frames A to B-1 of a turntable, OUT_NNNN.ext");
   cmd->add_option("--aov", a->aov, "normal,depth,albedo: also write OUT_NAME.exr");
   cmd->callback([a] { run_render(*a); });

@@ -7,6 +7,7 @@
 #include "proctex/glsl/detail/glsl_text.h"
 #include "proctex/glsl/detail/instruction_text.h"
 #include "proctex/glsl/glsl_library.h"
+#include "proctex/ir/conventions.h"
 
 namespace proctex::glsl {
 
@@ -128,6 +129,7 @@ InterfaceUse interface_use(const ir::Program& program) {
     const ir::InputInfo* info = ir::find_input(in.name);
     if (in.name == "time") use.time = true;
     else if (in.name == "tile") use.tile = true;
+    else if (in.name == "gl_FragCoord") continue;  // GLSL's own (Shadertoy's fragCoord)
     else if (info && info->varying &&
              std::find(use.varyings.begin(), use.varyings.end(), in.name) == use.varyings.end())
       use.varyings.push_back(in.name);
@@ -155,6 +157,10 @@ std::string interface_text(const ir::Program& program, const InterfaceUse& use,
     (void)parameter_component(param, 0);  // refuses types a uniform cannot have
     const std::vector<std::uint32_t>& bits =
         p < options.parameter_values.size() ? options.parameter_values[p] : param.defaults;
+    const ir::ConventionUniform* convention = ir::find_convention_uniform(param.name);
+    if (shadertoy && convention && convention->tool == ir::ShaderTool::Shadertoy && !param.declared_value &&
+        convention->type == param.type)
+      continue;  // Shadertoy declares and sets it
     if (shadertoy)
       text += "const " + param.type + " " + param.name + " = " + parameter_value(program, param, bits) + ";\n";
     else if (options.target == Target::Glsl330)
@@ -209,11 +215,11 @@ std::string declarations(const ir::Program& program) {
   return text;
 }
 
-std::string input_copies(const ir::Program& program) {
+std::string input_copies(const ir::Program& program, Target target) {
   std::string text;
   for (const ir::InputBinding& in : program.inputs) {
     const ir::InputInfo* info = ir::find_input(in.name);
-    std::string value = in.name;
+    std::string value = in.name == "gl_FragCoord" && target == Target::Shadertoy ? "fragCoord" : in.name;
     if (info && info->components > 1) value += std::string(".") + "xyzw"[in.component];
     text += "  " + reg_name(in.reg) + " = " + value + ";\n";
   }
@@ -304,7 +310,7 @@ Shader emit(const ir::Program& program, const EmitOptions& options) {
   } else {
     s += "void main() {\n";
   }
-  s += declarations(program) + input_copies(program) + main_body;
+  s += declarations(program) + input_copies(program, options.target) + main_body;
   s += result(program, options.target == Target::Shadertoy ? "fragColor" : "ptl_color");
   s += "}\n";
   return shader;

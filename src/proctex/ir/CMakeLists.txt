@@ -1,5 +1,6 @@
 add_library(proctex_ir
   assembler.cpp
+  conventions.cpp
   fold_constants.cpp
   mark_uniform.cpp
   optimize.cpp

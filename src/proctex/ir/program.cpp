@@ -37,6 +37,8 @@ const std::vector<InputInfo>& known_inputs() {
       {"P", 3, true},  {"N", 3, true}, {"uv", 2, true},
       {"Pref", 3, true}, {"I", 3, true}, {"time", 1, false},
       {"tile", 2, false}, {"C", 4, true}, {"Cd", 4, true},
+      // gl_FragCoord's x and y (the language's vec4 has z = 0 and w = 1: no depth).
+      {"gl_FragCoord", 2, true},
   };
   return inputs;
 }

@@ -97,7 +97,7 @@ struct InputInfo {
   int components;
   bool varying;  // false: one value for the whole evaluation (time)
 };
-// P, N, uv, Pref, I, time, tile, C; see ../../../docs/ptl.md.
+// P, N, uv, Pref, I, time, tile, C, Cd, gl_FragCoord; see ../../../docs/ptl.md.
 const std::vector<InputInfo>& known_inputs();
 const InputInfo* find_input(std::string_view name);
 
@@ -127,6 +127,10 @@ struct Parameter {
   std::vector<Reg> regs;          // one per scalar component
   std::vector<std::uint32_t> defaults;  // the default's bits, one per component
   SourceLoc loc;
+  // The source wrote the default (`uniform float f = 2.0;`); false: declared without a value
+  // (the default is 0), which is how a texture asks for a tool's convention to be bound, such
+  // as Shadertoy's iTime (texture/conventions.h). IR text always writes the defaults.
+  bool declared_value = true;
 };
 
 enum class OutputRole : std::uint8_t {

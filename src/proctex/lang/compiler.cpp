@@ -1,7 +1,10 @@
 #include "proctex/lang/compiler.h"
 
 #include <algorithm>
+#include <string>
+#include <string_view>
 
+#include "proctex/ir/conventions.h"
 #include "proctex/lang/detail/checker.h"
 #include "proctex/lang/detail/lexer.h"
 #include "proctex/lang/detail/lowering.h"
@@ -9,11 +12,55 @@
 
 namespace proctex::lang {
 
+namespace {
+
+// `text` (fixed, correct PTL) as top-level items whose tokens are all placed at `loc`.
+std::vector<detail::TopLevel> parse_at(std::string_view text, SourceLoc loc) {
+  std::vector<Diagnostic> none;
+  std::vector<detail::Token> tokens = detail::lex(text, none);
+  for (detail::Token& t : tokens) t.loc = loc;
+  return std::move(detail::parse(tokens, none).items);
+}
+
+// A Shadertoy shader: a program that defines `void mainImage(out vec4 fragColor, in vec2
+// fragCoord)` and no main gets the main Shadertoy runs it with, and the declarations of the
+// Shadertoy uniforms it uses but does not declare (texture/conventions.h binds them). These are
+// placed at mainImage's name, so that a mainImage of another signature is reported there.
+void add_shadertoy_frame(detail::TranslationUnit& unit, const std::vector<detail::Token>& tokens) {
+  const detail::FunctionDecl* image = nullptr;
+  std::vector<std::string_view> declared;
+  for (const detail::TopLevel& item : unit.items) {
+    if (item.function && item.function->name == "main") return;
+    if (item.function && item.function->name == "mainImage" && item.function->body) image = item.function.get();
+    if (item.var)
+      for (const detail::Declarator& d : item.var->vars) declared.push_back(d.name);
+  }
+  if (!image) return;
+  std::vector<detail::TopLevel> items;
+  for (const ir::ConventionUniform& uniform : ir::convention_uniforms()) {
+    if (uniform.tool != ir::ShaderTool::Shadertoy) continue;
+    const std::string_view name = uniform.name;
+    const bool used = std::any_of(tokens.begin(), tokens.end(), [&](const detail::Token& t) {
+      return t.kind == detail::Tok::Identifier && t.text == name;
+    });
+    if (!used || std::find(declared.begin(), declared.end(), name) != declared.end()) continue;
+    const std::string declaration = "uniform " + std::string(uniform.type) + " " + std::string(name) + ";";
+    for (detail::TopLevel& item : parse_at(declaration, image->loc)) items.push_back(std::move(item));
+  }
+  for (detail::TopLevel& item : unit.items) items.push_back(std::move(item));
+  for (detail::TopLevel& item : parse_at("void main() { mainImage(gl_FragColor, gl_FragCoord.xy); }", image->loc))
+    items.push_back(std::move(item));
+  unit.items = std::move(items);
+}
+
+}  // namespace
+
 CompileOutput compile(std::string_view source, std::string_view file_name, const ir::ConstantEvaluator& evaluate,
                       const CompileOptions& options) {
   CompileOutput out;
   const std::vector<detail::Token> tokens = detail::lex(source, out.diagnostics);
   detail::TranslationUnit unit = detail::parse(tokens, out.diagnostics);
+  add_shadertoy_frame(unit, tokens);
   detail::CheckedProgram checked;
   detail::check(unit, checked, out.diagnostics, detail::CheckOptions{options.warnings, &evaluate});
   if (!has_errors(out.diagnostics)) {

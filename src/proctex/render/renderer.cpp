@@ -80,7 +80,14 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   std::future<FilmImages> allocated = std::async(std::launch::async, [&] {
     return FilmImages::allocate(settings.width, settings.height, options.aovs);
   });
-  const detail::PreparedScene prepared = detail::prepare(scene);
+  texture::FrameInputs frame;
+  frame.width = settings.width;
+  frame.height = settings.height;
+  frame.time = options.time;
+  frame.time_delta = options.time_delta;
+  frame.frame = options.frame;
+  frame.mouse = options.mouse;
+  const detail::PreparedScene prepared = detail::prepare(scene, frame);
   const detail::EmbreeScene embree(prepared);
   const CameraRays camera(scene.camera, settings.width, settings.height);
   const Filter filter(settings.filter);

@@ -6,7 +6,9 @@
 // shadow, reflection and refraction rays they spawn are the next batches. Samples are splatted
 // with the scene's filter; tiles are merged in a fixed order, so the image has the same bits for
 // any thread count.
+#include <array>
 #include <functional>
+#include <optional>
 
 #include "proctex/image/image.h"
 #include "proctex/render/scene.h"
@@ -16,6 +18,11 @@ namespace proctex::render {
 struct RenderOptions {
   int threads = 0;      // 0: all hardware threads
   float time = 0.0f;    // the textures' input `time`
+  // For the uniforms shader tools bind by themselves (texture/conventions.h): the frame's
+  // number, the time since the previous frame (0: a still) and the mouse in window pixels.
+  int frame = 0;
+  float time_delta = 0.0f;
+  std::optional<std::array<float, 2>> mouse;
   bool aovs = false;    // also fill RenderResult's normal, depth and albedo
   std::function<void(int done, int total)> progress;  // tiles
 };

@@ -2,6 +2,7 @@ add_library(proctex_texture
   atlas.cpp
   atlas_gutter.cpp
   bake.cpp
+  conventions.cpp
   evaluator.cpp
   parameters.cpp
   points.cpp

@@ -29,7 +29,7 @@ void check(const BakeOptions& options) {
 // depends only on the column is the same for every row of quads, so it is computed once.
 struct QuadLayout {
   std::size_t lanes = 0;
-  std::vector<float> u, px, pz;          // per lane
+  std::vector<float> u, px, pz, fx;      // per lane (fx: gl_FragCoord.x)
   std::vector<std::uint32_t> column;     // per lane: its pixel column, or kOutside
   static constexpr std::uint32_t kOutside = 0xffffffffu;
 
@@ -39,21 +39,23 @@ struct QuadLayout {
     u.resize(lanes);
     px.resize(lanes);
     pz.assign(lanes, 0.0f);
+    fx.resize(lanes);
     column.resize(lanes);
     for (std::size_t lane = 0; lane < lanes; ++lane) {
       const std::size_t sx = 2 * (lane >> 2) + (lane & 1);
       u[lane] = (static_cast<float>(sx) + 0.5f) / static_cast<float>(sample_width);
       px[lane] = x0 + u[lane] * (x1 - x0);
+      fx[lane] = (static_cast<float>(sx) + 0.5f) / static_cast<float>(n);
       column[lane] = sx < sample_width ? static_cast<std::uint32_t>(sx / n) : kOutside;
     }
   }
 };
 
-// One thread's buffers for a row of quads: the varying v and P.y, and the outputs.
+// One thread's buffers for a row of quads: the varying v, P.y and gl_FragCoord.y, and the outputs.
 struct QuadRow {
-  std::vector<float> v, py, r, g, b, a, opacity;
+  std::vector<float> v, py, fy, r, g, b, a, opacity;
   explicit QuadRow(std::size_t lanes) {
-    for (auto* plane : {&v, &py, &r, &g, &b, &a, &opacity}) plane->assign(lanes, 0.0f);
+    for (auto* plane : {&v, &py, &fy, &r, &g, &b, &a, &opacity}) plane->assign(lanes, 0.0f);
   }
 };
 
@@ -104,6 +106,8 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
     batch.P[2] = layout.pz.data();
     batch.uv[0] = layout.u.data();
     batch.uv[1] = row.v.data();
+    batch.frag_coord[0] = layout.fx.data();
+    batch.frag_coord[1] = row.fy.data();
     vm::OutputBatch out;
     out.color[0] = row.r.data();
     out.color[1] = row.g.data();
@@ -120,10 +124,15 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
             1.0f - (static_cast<float>(lower) + 0.5f) / static_cast<float>(sample_height),
             1.0f - (static_cast<float>(upper) + 0.5f) / static_cast<float>(sample_height)};
         const float py_of[2] = {y0 + v_of[0] * (y1 - y0), y0 + v_of[1] * (y1 - y0)};
+        // Window y of the sample, from the bottom: H - (row + 0.5) / n.
+        const float fy_of[2] = {
+            static_cast<float>(height) - (static_cast<float>(lower) + 0.5f) / static_cast<float>(n),
+            static_cast<float>(height) - (static_cast<float>(upper) + 0.5f) / static_cast<float>(n)};
         for (std::size_t lane = 0; lane < lanes; ++lane) {
           const std::size_t up = (lane >> 1) & 1;
           row.v[lane] = v_of[up];
           row.py[lane] = py_of[up];
+          row.fy[lane] = fy_of[up];
         }
         evaluator.run(batch, out);
         // Box filter: each sample adds to its pixel, in a fixed order. The rows of this quad

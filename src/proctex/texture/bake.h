@@ -3,8 +3,9 @@
 //
 // Pixel (i, j), j = 0 the top row, is shaded at u = (i + 0.5) / W, v = 1 - (j + 0.5) / H with
 // uv = (u, v), P = (x0 + u (x1 - x0), y0 + v (y1 - y0), 0) for the region (x0, y0, x1, y1),
-// N = (0, 0, 1). With spp = n, each pixel is the box-filtered mean of n x n stratified samples
-// (sub-pixel centres). Samples are shaded in 2x2 quads (window y up), so dFdx, dFdy and fwidth
+// N = (0, 0, 1) and gl_FragCoord.xy = (i + 0.5, H - j - 0.5), GL's window coordinates. With
+// spp = n, each pixel is the box-filtered mean of n x n stratified samples (sub-pixel centres,
+// gl_FragCoord at each sample's own place). Samples are shaded in 2x2 quads (window y up), so dFdx, dFdy and fwidth
 // are the change to the next sample across and up, as on a GPU.
 #include <array>
 #include <cstdint>

@@ -25,7 +25,8 @@ struct FieldInput {
 };
 
 // Per-lane shading inputs. A null array stands for its default on every lane:
-// P = 0, N = (0, 0, 1), uv = 0, Pref = P, I = (0, 0, -1), C = 0, Cd = (1, 1, 1, 1).
+// P = 0, N = (0, 0, 1), uv = 0, Pref = P, I = (0, 0, -1), C = 0, Cd = (1, 1, 1, 1),
+// frag_coord = 0.
 struct ShadingBatch {
   std::size_t count = 0;  // lanes; any number (the batched executor splits it into chunks)
   // Lanes 4q .. 4q+3 form a 2x2 pixel quad: (x, y), (x+1, y), (x, y+1), (x+1, y+1), y up, so
@@ -40,6 +41,9 @@ struct ShadingBatch {
   const float* C[4] = {};
   // The surface's colour (RGBA) where the renderer has one: a mesh's vertex colours.
   const float* Cd[4] = {};
+  // gl_FragCoord.xy: the sample's window coordinates in pixels, origin at the bottom left of the
+  // image, pixel centres at +0.5 (bake: pixel (i, j) is (i + 0.5, H - j - 0.5)); default 0.
+  const float* frag_coord[2] = {};
   float time = 0.0f;  // the uniform input `time`
   // The uniform input `tile`: the P-space size of one period for tileable bakes; 0 when the
   // output need not tile.

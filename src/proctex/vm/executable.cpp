@@ -140,6 +140,7 @@ detail::InputSource input_source(std::string_view name) {
   if (name == "tile") return detail::InputSource::Tile;
   if (name == "C") return detail::InputSource::C;
   if (name == "Cd") return detail::InputSource::Cd;
+  if (name == "gl_FragCoord") return detail::InputSource::FragCoord;
   return detail::InputSource::Time;
 }
 

@@ -41,7 +41,8 @@ Type keyword_type(Tok kind) {
 
 std::string known_input_list() {
   std::string list;
-  for (const ir::InputInfo& input : ir::known_inputs()) list += std::string(input.name) + ", ";
+  for (const ir::InputInfo& input : ir::known_inputs())
+    if (!input.name.starts_with("gl_")) list += std::string(input.name) + ", ";  // gl_FragCoord is predeclared
   return list + "MCposition";
 }
 
@@ -579,6 +580,14 @@ void Checker::run(TranslationUnit& unit) {
   frag.role = ir::OutputRole::Color;
   out_.frag_color = &frag;
   scopes_.add(&frag);
+  VarSymbol& coord = out_.symbols.emplace_back();
+  coord.name = "gl_FragCoord";
+  coord.type = Type::vector(Base::Float, 4);
+  coord.storage = Storage::Input;
+  coord.global = true;
+  coord.initialised = true;
+  out_.frag_coord = &coord;
+  scopes_.add(&coord);
   for (TopLevel& item : unit.items) {
     if (item.struct_decl) declare_struct(*item.struct_decl);
     if (item.var) global_declaration(*item.var);

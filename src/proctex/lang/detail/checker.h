@@ -20,6 +20,7 @@ struct CheckedProgram {
   std::vector<VarDecl*> global_decls;  // parallel to globals: the declaration of each
   FunctionInfo* main = nullptr;
   VarSymbol* frag_color = nullptr;  // the built-in gl_FragColor
+  VarSymbol* frag_coord = nullptr;  // the built-in gl_FragCoord (an input)
 };
 
 struct CheckOptions {

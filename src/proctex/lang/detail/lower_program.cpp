@@ -40,6 +40,19 @@ ir::Program lower_program(const CheckedProgram& checked, std::string_view source
     state.type = checked.frag_color->type;
     lower.vars_[checked.frag_color] = state;
   }
+  if (checked.frag_coord->used) {
+    // x and y are inputs; z = 0 and w = 1, as for a fragment with no depth.
+    VarState state;
+    state.name = "gl_FragCoord";
+    state.type = checked.frag_coord->type;
+    state.regs = {input_reg("gl_FragCoord", 0), input_reg("gl_FragCoord", 1)};
+    for (const float constant : {0.0f, 1.0f}) {
+      const Reg r = lower.fresh(ir::Type::Float, std::string("gl_FragCoord.") + (constant == 0.0f ? "z" : "w"));
+      lower.emit(ir::Op::Const, {r}, {}, ir::float_bits(constant));
+      state.regs.push_back(r);
+    }
+    lower.vars_[checked.frag_coord] = state;
+  }
   for (std::size_t g = 0; g < checked.globals.size(); ++g) {
     const VarSymbol& symbol = *checked.globals[g];
     if (symbol.type.is_error()) continue;
@@ -80,6 +93,7 @@ ir::Program lower_program(const CheckedProgram& checked, std::string_view source
                                        ? (*symbol.const_value)[i]
                                        : 0u);
         }
+        param.declared_value = symbol.const_value.has_value();
         state.regs = param.regs;
         program.params.push_back(std::move(param));
         lower.vars_[&symbol] = state;

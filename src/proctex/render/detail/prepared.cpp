@@ -16,7 +16,8 @@ namespace {
 
 // `origins`, where given, says where each setting was written (see Object::parameter_origins).
 PreparedTexture prepare_texture(const std::string& path, const std::vector<std::string>& settings,
-                                const std::vector<std::string>& origins, const std::string& owner) {
+                                const std::vector<std::string>& origins, const std::string& owner,
+                                const texture::FrameInputs& frame) {
   PreparedTexture out;
   if (path.empty()) return out;
   texture::CompileResult compiled = texture::Texture::load(path);
@@ -24,6 +25,7 @@ PreparedTexture prepare_texture(const std::string& path, const std::vector<std::
     throw UserError(owner + ": the texture does not compile:\n" + compiled.formatted());
   out.texture = compiled.texture;
   out.parameters.emplace(out.texture->executable());
+  texture::bind_conventions(*out.parameters, frame);  // the settings below win over them
   for (std::size_t i = 0; i < settings.size(); ++i) {
     try {
       texture::apply_setting(*out.parameters, settings[i]);
@@ -44,7 +46,7 @@ PreparedTexture prepare_texture(const std::string& path, const std::vector<std::
 
 }  // namespace
 
-PreparedScene prepare(const Scene& scene) {
+PreparedScene prepare(const Scene& scene, const texture::FrameInputs& frame) {
   PreparedScene out;
   out.scene = &scene;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -106,7 +108,7 @@ PreparedScene prepare(const Scene& scene) {
       for (Vec3f& v : p.mesh.positions) v = deform(object.deformation, v);
       p.mesh.normals = mesh::smooth_normals(p.mesh);
     }
-    p.texture = prepare_texture(object.texture, object.parameters, object.parameter_origins, owner);
+    p.texture = prepare_texture(object.texture, object.parameters, object.parameter_origins, owner, frame);
     if (p.texture.texture)
       for (const ir::InputBinding& input : p.texture.texture->program().inputs)
       {
@@ -117,7 +119,7 @@ PreparedScene prepare(const Scene& scene) {
     out.objects.push_back(std::move(p));
   }
   out.sky = prepare_texture(scene.background.texture, scene.background.parameters,
-                            scene.background.parameter_origins, "the background");
+                            scene.background.parameter_origins, "the background", frame);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "proctex/mesh/mesh.h"
 #include "proctex/render/scene.h"
 #include "proctex/surface/field_files.h"
+#include "proctex/texture/conventions.h"
 #include "proctex/texture/texture.h"
 #include "proctex/vm/parameter_values.h"
 
@@ -57,6 +58,6 @@ struct PreparedScene {
 
 // Loads textures and meshes. UserError (naming the object and file) for a texture that does not
 // compile, a bad parameter setting, or a mesh that cannot be read.
-PreparedScene prepare(const Scene& scene);
+PreparedScene prepare(const Scene& scene, const texture::FrameInputs& frame = {});
 
 }  // namespace proctex::render::detail

@@ -48,12 +48,12 @@ struct Surface {
 
 // Object-space shading inputs of the lanes of one object's batch.
 struct ShadingInputs {
-  std::vector<float> planes;  // P(3) N(3) uv(2) I(3) Cd(4), each `count` long
+  std::vector<float> planes;  // P(3) N(3) uv(2) I(3) Cd(4) gl_FragCoord(2), each `count` long
   std::size_t count = 0;
   // Every plane is written for every lane before it is read, so old contents need no clearing.
   void resize(std::size_t n) {
     count = n;
-    planes.resize(15 * n);
+    planes.resize(17 * n);
   }
   float* at(int plane) { return planes.data() + static_cast<std::size_t>(plane) * count; }
 };
@@ -210,6 +210,7 @@ texture::Evaluator* Shaders::sky() {
 void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Generation& gen,
            Generation& next, std::vector<Sample>& samples, ShadeStats& stats) {
   const Scene& description = *scene.scene;
+  const float frame_height = static_cast<float>(description.settings.height);  // gl_FragCoord's y is from the bottom
   const std::size_t n = gen.size();
   next.clear();
   next.quads = false;
@@ -234,14 +235,20 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
     if (texture::Evaluator* evaluator = shaders.sky()) {
       const std::size_t m = misses.size();
       thread_local std::vector<float> planes;
-      planes.assign(7 * m, 0.0f);
+      planes.assign(9 * m, 0.0f);
       for (std::size_t k = 0; k < m; ++k) {
-        const Vec3f d = normalize(ray_direction(gen.rays[static_cast<std::size_t>(misses[k])]));
+        const std::size_t ray = static_cast<std::size_t>(misses[k]);
+        const Vec3f d = normalize(ray_direction(gen.rays[ray]));
         for (int c = 0; c < 3; ++c) planes[static_cast<std::size_t>(c) * m + k] = d[c];
+        const Sample& film = samples[static_cast<std::size_t>(gen.sample[ray])];
+        planes[7 * m + k] = film.x;
+        planes[8 * m + k] = frame_height - film.y;
       }
       vm::ShadingBatch batch;
       batch.count = m;
       for (int c = 0; c < 3; ++c) batch.P[c] = batch.I[c] = planes.data() + static_cast<std::size_t>(c) * m;
+      batch.frag_coord[0] = planes.data() + 7 * m;
+      batch.frag_coord[1] = planes.data() + 8 * m;
       vm::OutputBatch out;
       for (int c = 0; c < 4; ++c) out.color[c] = planes.data() + static_cast<std::size_t>(3 + c) * m;
       evaluator->run(batch, out);
@@ -310,6 +317,10 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       }
       in.at(6)[s] = hits[s].uv[0];
       in.at(7)[s] = hits[s].uv[1];
+      // gl_FragCoord: the film sample this ray adds to (a reflection's is its camera ray's).
+      const Sample& film = samples[static_cast<std::size_t>(gen.sample[static_cast<std::size_t>(lanes[s])])];
+      in.at(15)[s] = film.x;
+      in.at(16)[s] = frame_height - film.y;
       if (object.needs_color)
         for (int c = 0; c < 4; ++c) in.at(11 + c)[s] = hits[s].color[c];
     }
@@ -333,6 +344,8 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
       }
       batch.uv[0] = in.at(6);
       batch.uv[1] = in.at(7);
+      batch.frag_coord[0] = in.at(15);
+      batch.frag_coord[1] = in.at(16);
       if (object.needs_color)
         for (int c = 0; c < 4; ++c) batch.Cd[c] = in.at(11 + c);
       thread_local std::vector<float> field_planes;

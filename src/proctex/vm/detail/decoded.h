@@ -48,7 +48,7 @@ struct DecodedInstruction {
 };
 
 // Where a shading input comes from.
-enum class InputSource : std::uint8_t { P, N, Uv, Pref, I, Time, Tile, C, Cd };
+enum class InputSource : std::uint8_t { P, N, Uv, Pref, I, Time, Tile, C, Cd, FragCoord };
 
 struct InputSlot {
   ir::Reg reg;

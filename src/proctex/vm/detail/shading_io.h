@@ -26,6 +26,7 @@ inline const float* input_array(const ShadingBatch& batch, InputSource source, i
     case InputSource::Tile: return nullptr;
     case InputSource::C: return batch.C[c];
     case InputSource::Cd: return batch.Cd[c];
+    case InputSource::FragCoord: return batch.frag_coord[c & 1];
   }
   return nullptr;
 }

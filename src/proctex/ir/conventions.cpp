@@ -1,0 +1,39 @@
+#include "proctex/ir/conventions.h"
+
+#include <algorithm>
+#include <array>
+
+namespace proctex::ir {
+
+namespace {
+
+// glslCanvas: github.com/patriciogonzalezvivo/glslCanvas (README, "uniforms"); Shadertoy:
+// shadertoy.com/howto ("Shader Inputs").
+constexpr std::array<ConventionUniform, 15> kUniforms = {{
+    {"u_resolution", "vec2", ShaderTool::GlslCanvas},
+    {"u_time", "float", ShaderTool::GlslCanvas},
+    {"u_delta", "float", ShaderTool::GlslCanvas},
+    {"u_mouse", "vec2", ShaderTool::GlslCanvas},
+    {"u_date", "vec4", ShaderTool::GlslCanvas},
+    {"iResolution", "vec3", ShaderTool::Shadertoy},
+    {"iTime", "float", ShaderTool::Shadertoy},
+    {"iTimeDelta", "float", ShaderTool::Shadertoy},
+    {"iFrame", "int", ShaderTool::Shadertoy},
+    {"iFrameRate", "float", ShaderTool::Shadertoy},
+    {"iMouse", "vec4", ShaderTool::Shadertoy},
+    {"iDate", "vec4", ShaderTool::Shadertoy},
+    {"iSampleRate", "float", ShaderTool::Shadertoy},
+    {"iChannelTime", "float[4]", ShaderTool::Shadertoy},
+    {"iChannelResolution", "vec3[4]", ShaderTool::Shadertoy},
+}};
+
+}  // namespace
+
+std::span<const ConventionUniform> convention_uniforms() { return kUniforms; }
+
+const ConventionUniform* find_convention_uniform(std::string_view name) {
+  const auto it = std::find_if(kUniforms.begin(), kUniforms.end(), [&](const ConventionUniform& u) { return u.name == name; });
+  return it == kUniforms.end() ? nullptr : &*it;
+}
+
+}  // namespace proctex::ir

@@ -1,0 +1,47 @@
+#include "proctex/texture/conventions.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "proctex/ir/conventions.h"
+
+namespace proctex::texture {
+
+namespace {
+
+// The convention's components for this frame.
+std::vector<double> value_of(std::string_view name, const FrameInputs& f) {
+  const double w = f.width, h = f.height, t = f.time, dt = f.time_delta;
+  const double mx = f.mouse ? (*f.mouse)[0] : 0.0, my = f.mouse ? (*f.mouse)[1] : 0.0;
+  // The date is the epoch day with the time as the seconds since midnight: a clock shader shows
+  // --time, and a bake does not depend on when it ran.
+  const std::vector<double> date = {1970.0, 0.0, 1.0, t};
+  if (name == "u_resolution") return {w, h};
+  if (name == "u_time" || name == "iTime") return {t};
+  if (name == "u_delta" || name == "iTimeDelta") return {dt};
+  if (name == "u_mouse") return {mx, my};
+  if (name == "u_date" || name == "iDate") return date;
+  if (name == "iResolution") return {w, h, 1.0};
+  if (name == "iFrame") return {static_cast<double>(f.frame)};
+  if (name == "iFrameRate") return {dt > 0.0 ? 1.0 / dt : 60.0};
+  // Shadertoy: xy where the button is down, zw where it was pressed; held at --mouse.
+  if (name == "iMouse") return {mx, my, mx, my};
+  if (name == "iSampleRate") return {44100.0};
+  if (name == "iChannelTime") return {t, t, t, t};
+  return std::vector<double>(12, 0.0);  // iChannelResolution: no channels bound
+}
+
+}  // namespace
+
+bool is_convention_uniform(std::string_view name) { return ir::find_convention_uniform(name) != nullptr; }
+
+void bind_conventions(vm::ParameterValues& values, const FrameInputs& frame, std::span<const std::string> keep) {
+  for (const ir::Parameter& param : values.executable().program().params) {
+    if (param.declared_value || std::find(keep.begin(), keep.end(), param.name) != keep.end()) continue;
+    const ir::ConventionUniform* c = ir::find_convention_uniform(param.name);
+    if (!c || c->type != param.type) continue;
+    values.set(param.name, value_of(param.name, frame));
+  }
+}
+
+}  // namespace proctex::texture

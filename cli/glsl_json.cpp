@@ -5,6 +5,7 @@
 #include <regex>
 #include <string_view>
 
+#include "proctex/ir/conventions.h"
 #include "proctex/texture/texture.h"
 
 namespace proctex::cli {
@@ -57,6 +58,10 @@ nlohmann::json uniform_json(const ir::Program& program, const ir::Parameter& par
     value.push_back(component_json(program.regs[param.regs[i]].type, param.defaults[i]));
   nlohmann::json u = {{"name", param.name}, {"type", param.type},
                       {"default", value.size() == 1 ? value[0] : value}};
+  // A tool's uniform (u_time, iResolution, ...) declared without a value: the page sets it from
+  // the frame, as the tool would, and shows no control for it.
+  const ir::ConventionUniform* convention = ir::find_convention_uniform(param.name);
+  if (convention && !param.declared_value && convention->type == param.type) u["convention"] = true;
   static const std::regex range(R"(//\s*range\s+([-+]?[0-9.eE+-]+)\s*\.\.\s*([-+]?[0-9.eE+-]+))");
   const std::string line(line_of(source, param.loc.line));
   std::smatch m;

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -16,6 +17,7 @@
 #include "proctex/base/error.h"
 #include "proctex/image/image.h"
 #include "proctex/texture/bake.h"
+#include "proctex/texture/conventions.h"
 #include "proctex/texture/points.h"
 #include "proctex/texture/texture.h"
 #include "proctex/vm/parameter_values.h"
@@ -64,7 +66,9 @@ class PyTexture {
       } else {
         numbers.push_back(value.cast<double>());
       }
-      parameters_->set(std::string(py::str(key)), numbers);
+      const std::string name = py::str(key);
+      parameters_->set(name, numbers);
+      if (std::find(set_names_.begin(), set_names_.end(), name) == set_names_.end()) set_names_.push_back(name);
     }
   }
 
@@ -83,6 +87,12 @@ class PyTexture {
     options.tileable = tileable;
     options.time = time;
     options.threads = threads;
+    // As `proctex bake`: the tools' uniforms (u_resolution, iTime, ...) for this image, unless set.
+    texture::FrameInputs frame;
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.time = time;
+    texture::bind_conventions(*parameters_, frame, set_names_);
     image::Image image;
     {
       py::gil_scoped_release release;
@@ -130,6 +140,7 @@ class PyTexture {
  private:
   std::shared_ptr<const texture::Texture> texture_;
   std::unique_ptr<vm::ParameterValues> parameters_;
+  std::vector<std::string> set_names_;  // uniforms set by the caller, which conventions leave alone
 };
 
 }  // namespace

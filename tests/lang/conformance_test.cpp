@@ -26,6 +26,7 @@
 #include "proctex/base/diagnostic.h"
 #include "proctex/base/error.h"
 #include "proctex/texture/bake.h"
+#include "proctex/texture/conventions.h"
 #include "proctex/texture/parameters.h"
 #include "proctex/texture/points.h"
 #include "proctex/texture/texture.h"
@@ -457,8 +458,13 @@ struct IsaGuard {
   ~IsaGuard() { set_active_isa(saved); }
 };
 
+// As `proctex bake` makes them: the tools' uniforms bound for a bake's frame, then the settings.
 vm::ParameterValues parameters_for(const texture::Texture& tex, const Spec& spec) {
   vm::ParameterValues values(tex.executable());
+  texture::FrameInputs frame;
+  if (spec.bake) frame.width = (*spec.bake)[0], frame.height = (*spec.bake)[1];
+  if (spec.time) frame.time = *spec.time;
+  texture::bind_conventions(values, frame);
   texture::apply_settings(values, spec.settings);
   return values;
 }

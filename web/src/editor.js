@@ -99,7 +99,8 @@ const view = new EditorView({
 
 function cpuRequest(extra) {
   const sent = {};
-  for (const u of uniforms) sent[u.name] = values[u.name] ?? u.default;
+  // The tools' uniforms are left to the command, which binds them for its own image.
+  for (const u of uniforms) if (!u.convention) sent[u.name] = values[u.name] ?? u.default;
   return JSON.stringify({ source: view.state.doc.toString(), uniforms: sent, ...extra });
 }
 

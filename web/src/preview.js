@@ -58,7 +58,14 @@ export class Preview {
     this.start = performance.now();
     this.meshes = {};
     this.lost = false;
+    this.frames = 0;
+    this.mouse = [0, 0];  // canvas pixels from the bottom left, as glslCanvas and Shadertoy give it
     canvas.addEventListener('webglcontextlost', (e) => { e.preventDefault(); this.lost = true; });
+    canvas.addEventListener('mousemove', (e) => {
+      const r = canvas.getBoundingClientRect();
+      this.mouse = [(e.clientX - r.left) * canvas.width / r.width, (r.bottom - e.clientY) * canvas.height / r.height];
+      if (this.uniforms.some((u) => u.convention && /mouse/i.test(u.name))) this.draw();
+    });
   }
 
   // Replaces the fragment shader; throws with the driver's log when it does not compile.
@@ -73,11 +80,23 @@ export class Preview {
     if (this.program) gl.deleteProgram(this.program);
     this.program = program;
     this.uniforms = uniforms;
-    this.animated = readsTime;
+    this.animated = readsTime || uniforms.some((u) => u.convention && /time|delta|frame|date/i.test(u.name));
     this.draw();
   }
 
   setShape(shape) { this.shape = shape; this.draw(); }
+
+  // A tool's uniform for this frame, with the values texture/conventions.cpp gives the CPU.
+  frameValue(name, time) {
+    const w = this.canvas.width, h = this.canvas.height, [mx, my] = this.mouse;
+    const values = {
+      u_resolution: [w, h], u_time: time, u_delta: 1 / 60, u_mouse: [mx, my], u_date: [1970, 0, 1, time],
+      iResolution: [w, h, 1], iTime: time, iTimeDelta: 1 / 60, iFrame: this.frames, iFrameRate: 60,
+      iMouse: [mx, my, mx, my], iDate: [1970, 0, 1, time], iSampleRate: 44100,
+      iChannelTime: [time, time, time, time], iChannelResolution: new Array(12).fill(0),
+    };
+    return values[name];
+  }
   setValue(name, value) { this.values[name] = value; this.draw(); }
 
   mesh(shape) {
@@ -132,7 +151,9 @@ export class Preview {
     gl.uniformMatrix4fv(gl.getUniformLocation(program, 'view_projection'), false, viewProjection);
     const timeLoc = gl.getUniformLocation(program, 'time');
     if (timeLoc !== null) gl.uniform1f(timeLoc, time);
-    for (const info of this.uniforms) this.setUniform(program, info, this.values[info.name] ?? info.default);
+    for (const info of this.uniforms)
+      this.setUniform(program, info, info.convention ? this.frameValue(info.name, time) : this.values[info.name] ?? info.default);
+    this.frames += 1;
     const mesh = this.mesh(this.shape);
     gl.bindVertexArray(mesh.vao);
     gl.drawElements(gl.TRIANGLES, mesh.count, gl.UNSIGNED_INT, 0);

@@ -41,6 +41,7 @@ function numberField(value, step, onInput) {
 export function buildWidgets(form, uniforms, values, onChange) {
   form.replaceChildren();
   for (const u of uniforms) {
+    if (u.convention) continue;  // set from the frame (Preview.frameValue), as its tool does
     const label = document.createElement('label');
     label.textContent = `${u.type} ${u.name}`;
     label.htmlFor = `u-${u.name}`;

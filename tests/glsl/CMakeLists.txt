@@ -12,3 +12,6 @@ add_test(NAME glsl.conformance
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/glsl_conformance_test.py
     $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/tests/lang)
 set_tests_properties(glsl.conformance PROPERTIES LABELS "browser" TIMEOUT 600)
+add_test(NAME glsl.pasted
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pasted_shaders_test.py $<TARGET_FILE:proctex>)
+set_tests_properties(glsl.pasted PROPERTIES LABELS "browser" TIMEOUT 300)

@@ -3,7 +3,10 @@
 // quantised. The vertex shaders supply the varyings of glsl/emitter.h:
 //   renderFragment: a full-screen quad shaded as `proctex bake` shades the plane;
 //   runJob: single points, as the conformance suite evaluates programs (P the point,
-//           uv = P.xy, derivatives 0 since every pixel of the 2x2 quad shades the same point).
+//           uv = P.xy, derivatives 0 since every pixel of the 2x2 quad shades the same point);
+//   renderPasted: a shader as its own tool runs it (glslCanvas: GLSL ES 1.00 or 3.00 with
+//           u_resolution, u_time, u_mouse; Shadertoy: mainImage wrapped as Shadertoy wraps it),
+//           with the uniform values texture/conventions.cpp binds on the CPU.
 export const harnessPage = `<!doctype html><html><body><canvas id="c" width="1" height="1"></canvas><script>
 const planeVertex = \`#version 300 es
 in vec2 corner;
@@ -114,6 +117,43 @@ window.renderFragment = ({ frag, width, height, region, time, uniforms }) => {
   const err = gl.getError();
   if (err) return { error: 'WebGL error ' + err };
   // GL's rows run from the bottom; images from the top.
+  const rows = new Float32Array(width * height * 4);
+  for (let y = 0; y < height; ++y)
+    rows.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  return { pixels: Array.from(rows) };
+};
+
+// Shadertoy's own wrapping of mainImage (its "Shader Inputs" and main).
+const shadertoyHeader = \`#version 300 es
+precision highp float; precision highp int;
+uniform vec3 iResolution; uniform float iTime; uniform float iTimeDelta; uniform int iFrame;
+uniform float iFrameRate; uniform vec4 iMouse; uniform vec4 iDate; uniform float iSampleRate;
+uniform float iChannelTime[4]; uniform vec3 iChannelResolution[4];
+out vec4 shadertoy_out;
+\`;
+const shadertoyMain = \`
+void main() { vec4 c = vec4(0.0, 0.0, 0.0, 1.0); mainImage(c, gl_FragCoord.xy); shadertoy_out = c; }\`;
+
+window.renderPasted = ({ source, tool, width, height, time, mouse }) => {
+  const es3 = tool === 'shadertoy' || /^\\s*#\\s*version\\s+300\\s+es/m.test(source);
+  const vertex = es3 ? '#version 300 es\\nin vec2 corner;\\nvoid main() { gl_Position = vec4(corner, 0.0, 1.0); }'
+                     : 'attribute vec2 corner;\\nvoid main() { gl_Position = vec4(corner, 0.0, 1.0); }';
+  const frag = tool === 'shadertoy' ? shadertoyHeader + source + shadertoyMain : source;
+  let program;
+  try { program = build(vertex, frag); } catch (e) { return { error: String(e.message || e) }; }
+  canvas.width = width; canvas.height = height;
+  const [mx, my] = mouse || [0, 0], t = time || 0, date = [1970, 0, 1, t];
+  const values = {
+    u_resolution: [width, height], u_time: [t], u_delta: [0], u_mouse: [mx, my], u_date: date,
+    iResolution: [width, height, 1], iTime: [t], iTimeDelta: [0], iFrame: [0], iFrameRate: [60],
+    iMouse: [mx, my, mx, my], iDate: date, iSampleRate: [44100], iChannelTime: [t, t, t, t],
+    iChannelResolution: new Array(12).fill(0) };
+  for (const [name, v] of Object.entries(values)) setUniform(program, name, v);
+  const read = floatTarget(width, height);
+  gl.viewport(0, 0, width, height);
+  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  const pixels = read();
+  gl.deleteProgram(program);
   const rows = new Float32Array(width * height * 4);
   for (let y = 0; y < height; ++y)
     rows.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);

@@ -144,5 +144,32 @@ expect_error 2 "--gutter -1" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" 
 expect_error 2 "--gutter.*--mesh" bake "$examples/marble.ptl" --gutter 2 --size 8x8 -o "$dir/out/x.png"
 expect_error 2 "--region.*--mesh\|--mesh.*--region" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --region 0,0,2,2 -o "$dir/out/x.png"
 
+# Pasted shaders: the tools' uniforms from --time, --frame and --mouse; bad values are errors.
+pasted=$(cd "$examples/../../tests/glsl/pasted" && pwd)
+cat >"$dir/clock.frag" <<'EOF2'
+uniform vec2 u_resolution;
+uniform vec2 u_mouse;
+uniform float u_time;
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  fragColor = vec4(u_time, float(iFrame), u_mouse.x + iMouse.w, iResolution.x + u_resolution.y);
+}
+EOF2
+"$proctex" bake "$dir/clock.frag" --size 6x4 --time 2.5 --frame 7 --mouse 3,1 -o "$dir/clock.npy" 2>/dev/null \
+  || fail "a shader with the tools' uniforms does not bake"
+/usr/bin/python3 - "$dir/clock.npy" <<'PY' || fail "the tools' uniforms are not bound from --time, --frame, --mouse and --size"
+import sys
+import numpy as np
+a = np.load(sys.argv[1])
+sys.exit(0 if a.shape == (4, 6, 4) and np.allclose(a, [2.5, 7, 4, 10]) else 1)
+PY
+"$proctex" bake "$dir/clock.frag" --size 6x4 --time 2.5 --set u_time=9 -o "$dir/clock.npy" 2>/dev/null
+/usr/bin/python3 -c "import numpy as np, sys; sys.exit(0 if np.load(sys.argv[1])[0, 0, 0] == 9 else 1)" "$dir/clock.npy" \
+  || fail "--set does not win over a bound uniform"
+expect_error 2 "--mouse 'a,b'" bake "$pasted/bos_shapes.frag" --mouse a,b --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--frame -1: must not be negative" bake "$pasted/bos_shapes.frag" --frame -1 --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "--frame -2: must not be negative" render "$pasted/shadertoy_plasma.glsl" --frame -2 --size 8x8 -o "$dir/out/x.png"
+"$proctex" render "$pasted/shadertoy_plasma.glsl" --object sphere --size 16x12 --time 1 -o "$dir/plasma.png" 2>/dev/null \
+  || fail "a Shadertoy shader does not render on an object"
+
 [ "$failures" -eq 0 ] && echo "ptl cli: all passed"
 exit $((failures > 0))

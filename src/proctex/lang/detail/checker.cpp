@@ -571,23 +571,20 @@ void Checker::check_inputs_outputs() {
 
 void Checker::run(TranslationUnit& unit) {
   scopes_.push();
-  VarSymbol& frag = out_.symbols.emplace_back();
-  frag.name = "gl_FragColor";
-  frag.type = Type::vector(Base::Float, 4);
-  frag.storage = Storage::Output;
-  frag.global = true;
-  frag.initialised = true;
-  frag.role = ir::OutputRole::Color;
-  out_.frag_color = &frag;
-  scopes_.add(&frag);
-  VarSymbol& coord = out_.symbols.emplace_back();
-  coord.name = "gl_FragCoord";
-  coord.type = Type::vector(Base::Float, 4);
-  coord.storage = Storage::Input;
-  coord.global = true;
-  coord.initialised = true;
-  out_.frag_coord = &coord;
-  scopes_.add(&coord);
+  // GLSL's predeclared vec4s: the colour output and the window position input.
+  auto predeclare = [&](const char* name, Storage storage) {
+    VarSymbol& symbol = out_.symbols.emplace_back();
+    symbol.name = name;
+    symbol.type = Type::vector(Base::Float, 4);
+    symbol.storage = storage;
+    symbol.global = true;
+    symbol.initialised = true;
+    scopes_.add(&symbol);
+    return &symbol;
+  };
+  out_.frag_color = predeclare("gl_FragColor", Storage::Output);
+  out_.frag_color->role = ir::OutputRole::Color;
+  out_.frag_coord = predeclare("gl_FragCoord", Storage::Input);
   for (TopLevel& item : unit.items) {
     if (item.struct_decl) declare_struct(*item.struct_decl);
     if (item.var) global_declaration(*item.var);

@@ -1,4 +1,4 @@
-"""Times `proctex check` and `proctex bake --size 1024x1024` of each pasted shader (bench/pasted/run)."""
+"""Times `proctex check` and `proctex bake --size 1024x1024` of each shader of examples/shaders (bench/pasted/run)."""
 import os
 import statistics
 import subprocess
@@ -7,7 +7,7 @@ import tempfile
 import time
 
 proctex, root = sys.argv[1], sys.argv[2]
-pasted = os.path.join(root, "tests", "glsl", "pasted")
+pasted = os.path.join(root, "examples", "shaders")
 shaders = sorted(os.path.join(pasted, n) for n in os.listdir(pasted) if n.endswith((".frag", ".glsl")))
 shaders.append(os.path.join(root, "examples", "textures", "marble.ptl"))
 

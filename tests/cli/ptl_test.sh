@@ -145,7 +145,7 @@ expect_error 2 "--gutter.*--mesh" bake "$examples/marble.ptl" --gutter 2 --size 
 expect_error 2 "--region.*--mesh\|--mesh.*--region" bake "$examples/marble.ptl" --mesh "$dir/quad.obj" --region 0,0,2,2 -o "$dir/out/x.png"
 
 # Pasted shaders: the tools' uniforms from --time, --frame and --mouse; bad values are errors.
-pasted=$(cd "$examples/../../tests/glsl/pasted" && pwd)
+pasted=$(cd "$examples/../shaders" && pwd)
 cat >"$dir/clock.frag" <<'EOF2'
 uniform vec2 u_resolution;
 uniform vec2 u_mouse;

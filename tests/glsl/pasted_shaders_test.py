@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Shaders as people paste them (tests/glsl/pasted): each rendered by headless Chromium (WebGL2
+"""Shaders as people paste them (examples/shaders): each rendered by headless Chromium (WebGL2
 on SwiftShader) as its own tool runs it, and by `proctex bake` of the unchanged file at the same
 size; at least 95% of pixels must agree within 8/255 (colours clamped to [0, 1] and rounded to
 8 bits, as both show them). Shaders marked sine-hash depend on how a GPU rounds sin() of huge
@@ -19,7 +19,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-PASTED = os.path.join(HERE, "pasted")
+PASTED = os.path.join(ROOT, "examples", "shaders")
 RUN_PASTED = os.path.join(ROOT, "web", "tools", "run_pasted.mjs")
 WIDTH, HEIGHT = 80, 48  # not square, so that a swapped axis shows
 REQUIRED = 0.95

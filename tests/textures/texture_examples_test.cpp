@@ -16,6 +16,7 @@
 
 #include "proctex/image/image_io.h"
 #include "proctex/texture/bake.h"
+#include "proctex/texture/conventions.h"
 #include "proctex/texture/parameters.h"
 #include "proctex/texture/texture.h"
 
@@ -97,6 +98,11 @@ class TextureExample : public testing::TestWithParam<GalleryEntry> {
 image::Image bake_entry(const Texture& texture, const GalleryEntry& entry, int size, int threads,
                         bool reference) {
   vm::ParameterValues parameters(texture.executable());
+  // As proctex bake: the tools' uniforms (u_resolution, iTime, ...) for this image, then --set.
+  FrameInputs frame;
+  frame.width = frame.height = size;
+  frame.time = entry.options.time;
+  bind_conventions(parameters, frame);
   apply_settings(parameters, entry.settings);
   BakeOptions options = entry.options;
   options.width = options.height = size;

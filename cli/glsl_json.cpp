@@ -60,8 +60,7 @@ nlohmann::json uniform_json(const ir::Program& program, const ir::Parameter& par
                       {"default", value.size() == 1 ? value[0] : value}};
   // A tool's uniform (u_time, iResolution, ...) declared without a value: the page sets it from
   // the frame, as the tool would, and shows no control for it.
-  const ir::ConventionUniform* convention = ir::find_convention_uniform(param.name);
-  if (convention && !param.declared_value && convention->type == param.type) u["convention"] = true;
+  if (ir::bound_convention(param)) u["convention"] = true;
   static const std::regex range(R"(//\s*range\s+([-+]?[0-9.eE+-]+)\s*\.\.\s*([-+]?[0-9.eE+-]+))");
   const std::string line(line_of(source, param.loc.line));
   std::smatch m;

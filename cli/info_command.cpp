@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/texture_loading.h"
+#include "proctex/ir/conventions.h"
 #include "proctex/ir/printer.h"
 #include "proctex/texture/parameters.h"
 
@@ -56,8 +57,9 @@ void print_info(const InfoArgs& a) {
         else if (type == ir::Type::Int) defaults.push_back(static_cast<std::int32_t>(bits));
         else defaults.push_back(bits != 0);
       }
-      info["uniforms"].push_back(
-          {{"name", parameter.name}, {"type", parameter.type}, {"default", defaults}});
+      nlohmann::json u = {{"name", parameter.name}, {"type", parameter.type}, {"default", defaults}};
+      if (ir::bound_convention(parameter)) u["convention"] = true;
+      info["uniforms"].push_back(u);
     }
     std::printf("%s\n", info.dump(2).c_str());
     return;
@@ -73,9 +75,15 @@ void print_info(const InfoArgs& a) {
   for (const ir::Output& output : program.outputs)
     std::printf("  output:   %s (%s, %zu components)\n", output.name.c_str(),
                 std::string(ir::output_role_name(output.role)).c_str(), output.regs.size());
-  for (const ir::Parameter& parameter : program.params)
+  for (const ir::Parameter& parameter : program.params) {
+    if (ir::bound_convention(parameter)) {
+      std::printf("  uniform:  %s %s (bound from the frame, as its tool does)\n", parameter.type.c_str(),
+                  parameter.name.c_str());
+      continue;
+    }
     std::printf("  uniform:  %s %s = %s\n", parameter.type.c_str(), parameter.name.c_str(),
                 texture::default_text(program, parameter).c_str());
+  }
 }
 
 }  // namespace

@@ -157,10 +157,8 @@ std::string interface_text(const ir::Program& program, const InterfaceUse& use,
     (void)parameter_component(param, 0);  // refuses types a uniform cannot have
     const std::vector<std::uint32_t>& bits =
         p < options.parameter_values.size() ? options.parameter_values[p] : param.defaults;
-    const ir::ConventionUniform* convention = ir::find_convention_uniform(param.name);
-    if (shadertoy && convention && convention->tool == ir::ShaderTool::Shadertoy && !param.declared_value &&
-        convention->type == param.type)
-      continue;  // Shadertoy declares and sets it
+    const ir::ConventionUniform* convention = ir::bound_convention(param);
+    if (shadertoy && convention && convention->tool == ir::ShaderTool::Shadertoy) continue;  // Shadertoy sets it
     if (shadertoy)
       text += "const " + param.type + " " + param.name + " = " + parameter_value(program, param, bits) + ";\n";
     else if (options.target == Target::Glsl330)

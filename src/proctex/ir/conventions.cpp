@@ -36,4 +36,9 @@ const ConventionUniform* find_convention_uniform(std::string_view name) {
   return it == kUniforms.end() ? nullptr : &*it;
 }
 
+const ConventionUniform* bound_convention(const Parameter& param) {
+  const ConventionUniform* c = find_convention_uniform(param.name);
+  return c && !param.declared_value && c->type == param.type ? c : nullptr;
+}
+
 }  // namespace proctex::ir

@@ -7,6 +7,8 @@
 #include <span>
 #include <string_view>
 
+#include "proctex/ir/program.h"
+
 namespace proctex::ir {
 
 enum class ShaderTool { GlslCanvas, Shadertoy };
@@ -21,5 +23,8 @@ struct ConventionUniform {
 std::span<const ConventionUniform> convention_uniforms();
 // The one named `name`, or null.
 const ConventionUniform* find_convention_uniform(std::string_view name);
+// The convention `param` asks for: its name and type are a tool's, and it was declared without a
+// value (Parameter::declared_value); null otherwise.
+const ConventionUniform* bound_convention(const Parameter& param);
 
 }  // namespace proctex::ir

@@ -37,9 +37,7 @@ bool is_convention_uniform(std::string_view name) { return ir::find_convention_u
 
 void bind_conventions(vm::ParameterValues& values, const FrameInputs& frame, std::span<const std::string> keep) {
   for (const ir::Parameter& param : values.executable().program().params) {
-    if (param.declared_value || std::find(keep.begin(), keep.end(), param.name) != keep.end()) continue;
-    const ir::ConventionUniform* c = ir::find_convention_uniform(param.name);
-    if (!c || c->type != param.type) continue;
+    if (!ir::bound_convention(param) || std::find(keep.begin(), keep.end(), param.name) != keep.end()) continue;
     values.set(param.name, value_of(param.name, frame));
   }
 }

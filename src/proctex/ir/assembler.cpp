@@ -124,6 +124,12 @@ class Assembler {
     if (word == "field") return parse_field(tokens);
     if (word == "param") return parse_param(tokens);
     if (word == "output") return parse_output(tokens);
+    if (word == "texture" && tokens.size() == 2) {
+      for (const TextureSlot& t : program_.textures)
+        if (t.name == tokens[1].text) throw LineError(tokens[1].column, "texture '" + std::string(t.name) + "' declared twice");
+      program_.textures.push_back({std::string(tokens[1].text), {}});
+      return;
+    }
     if (word == "discard" && tokens.size() == 2 && tokens[1].text.starts_with('%')) {
       program_.discard = reg(tokens[1], Type::Bool);
       return;
@@ -370,6 +376,13 @@ class Assembler {
       auto attrs = attributes(op_token, group);
       if (!attrs.count("components") || !parse_number(attrs["components"], in.imm))
         throw LineError(op_token.column, "spline needs {components=K}");
+    } else if (*op == Op::Texture) {
+      auto attrs = attributes(op_token, group);
+      std::uint32_t slot = 0;
+      while (slot < program_.textures.size() && program_.textures[slot].name != attrs["slot"]) ++slot;
+      if (slot == program_.textures.size())
+        throw LineError(op_token.column, "texture needs {slot=NAME mode=MODE} with a declared texture NAME");
+      in.imm = texture_imm(slot, named(op_token, "mode", attrs["mode"], kTextureModeCount, texture_mode_name));
     } else if (!group.empty()) {
       throw LineError(op_token.column, "op '" + std::string(op_name) + "' takes no attributes");
     }

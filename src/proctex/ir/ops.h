@@ -124,6 +124,8 @@ namespace proctex::ir {
   /* the noise library and splines (operand rules in program.h) */         \
   X(Noise,      "noise",      "*",  "*",    kPure)                         \
   X(Spline,     "spline",     "*",  "*",    kPure)                         \
+  /* image textures: imm is the slot and the mode (program.h, TextureMode) */ \
+  X(Texture,    "texture",    "*",  "*",    kLaneCross)                    \
   /* control flow (see program.h for the mask conventions) */              \
   X(Label,      "label",      "",   "",     kControl) /* imm: label id */  \
   X(Jump,       "jmp",        "",   "",     kControl) /* imm: label id */  \

@@ -132,6 +132,11 @@ std::string instruction_text(const Program& program, const Instruction& in,
     else text += "{site=" + std::to_string(in.imm) + "}";
   } else if (in.op == Op::Spline) {
     text += "{components=" + std::to_string(in.imm) + "}";
+  } else if (in.op == Op::Texture) {
+    const std::uint32_t slot = texture_slot(in.imm);
+    const int mode = static_cast<int>(texture_mode(in.imm));
+    text += "{slot=" + (slot < program.textures.size() ? program.textures[slot].name : "#" + std::to_string(slot)) +
+            " mode=" + (mode < kTextureModeCount ? std::string(texture_mode_name(texture_mode(in.imm))) : std::to_string(mode)) + "}";
   }
   bool first = true;
   auto separator = [&] {
@@ -215,6 +220,7 @@ std::string print(const Program& program) {
     }
     out += "\n";
   }
+  for (const TextureSlot& texture : program.textures) append(out, {"texture ", texture.name, "\n"});
   for (const Output& output : program.outputs) {
     append(out, {"output ", output_role_name(output.role), " ", output.name});
     for (Reg reg : output.regs) append(out, {" ", writer.typed(reg)});

@@ -62,6 +62,25 @@ bool valid_field_name(std::string_view name) {
   return true;
 }
 
+std::size_t texture_source_count(TextureMode mode) {
+  switch (mode) {
+    case TextureMode::Implicit: return 2;
+    case TextureMode::Bias:
+    case TextureMode::Lod:
+    case TextureMode::Fetch: return 3;
+    case TextureMode::Grad: return 6;
+    case TextureMode::Size: return 1;
+  }
+  return 0;
+}
+
+std::size_t texture_destination_count(TextureMode mode) { return mode == TextureMode::Size ? 2 : 4; }
+
+std::string_view texture_mode_name(TextureMode mode) {
+  static constexpr std::string_view kNames[kTextureModeCount] = {"implicit", "bias", "lod", "grad", "fetch", "size"};
+  return kNames[static_cast<int>(mode)];
+}
+
 Reg Program::add_register(Type type, std::string name) {
   regs.push_back(RegisterInfo{type, false, std::move(name)});
   return static_cast<Reg>(regs.size() - 1);

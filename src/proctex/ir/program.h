@@ -74,6 +74,31 @@ enum class NoiseConfig : std::uint8_t {
 };
 inline constexpr int kNoiseConfigCount = static_cast<int>(NoiseConfig::Count);
 
+// An image texture, `uniform sampler2D name;`: the caller binds an image to it by name
+// (vm::ParameterValues::set_texture), and `texture` instructions sample it.
+struct TextureSlot {
+  std::string name;
+  SourceLoc loc;
+};
+
+// How a `texture` instruction reads its slot, and its operands (all float unless said):
+//   Implicit  u v -> r g b a: the level of detail from the 2x2 quad's derivatives of u and v
+//   Bias      u v bias -> r g b a: the same plus bias
+//   Lod       u v lod -> r g b a
+//   Grad      u v dudx dvdx dudy dvdy -> r g b a
+//   Fetch     x y level (ints) -> r g b a: one texel, no filtering
+//   Size      level (int) -> width height (ints)
+enum class TextureMode : std::uint8_t { Implicit, Bias, Lod, Grad, Fetch, Size };
+inline constexpr int kTextureModeCount = 6;
+inline std::uint32_t texture_imm(std::uint32_t slot, TextureMode mode) {
+  return (slot << 4) | static_cast<std::uint32_t>(mode);
+}
+inline std::uint32_t texture_slot(std::uint32_t imm) { return imm >> 4; }
+inline TextureMode texture_mode(std::uint32_t imm) { return static_cast<TextureMode>(imm & 15u); }
+std::size_t texture_source_count(TextureMode mode);
+std::size_t texture_destination_count(TextureMode mode);
+std::string_view texture_mode_name(TextureMode mode);
+
 struct NoiseSite {
   NoiseBasis basis = NoiseBasis::Gradient;
   NoiseFractal fractal = NoiseFractal::None;
@@ -155,6 +180,7 @@ struct Program {
   std::vector<Parameter> params;
   std::vector<Output> outputs;
   std::vector<NoiseSite> noise_sites;
+  std::vector<TextureSlot> textures;
   std::optional<Reg> discard;
   std::uint32_t label_count = 0;
   std::uint32_t loop_count = 0;

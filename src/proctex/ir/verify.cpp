@@ -106,6 +106,7 @@ class Verifier {
     const OpInfo& info = op_info(in.op);
     if (in.op == Op::Noise) return check_noise(in);
     if (in.op == Op::Spline) return check_spline(in);
+    if (in.op == Op::Texture) return check_texture(in);
     check_counts(in, info.dst_types.size(), info.src_types.size());
     if (in.dst.size() != info.dst_types.size() || in.src.size() != info.src_types.size()) return;
     std::optional<Type> any;  // the type shared by the 'x' operands
@@ -136,6 +137,20 @@ class Verifier {
         break;
       default: break;
     }
+  }
+
+  void check_texture(const Instruction& in) {
+    const TextureMode mode = texture_mode(in.imm);
+    if (texture_slot(in.imm) >= program_.textures.size() || static_cast<int>(mode) >= kTextureModeCount) {
+      error(in.loc, "texture slot or mode " + std::to_string(in.imm) + " does not exist");
+      return;
+    }
+    check_counts(in, texture_destination_count(mode), texture_source_count(mode));
+    if (in.dst.size() != texture_destination_count(mode) || in.src.size() != texture_source_count(mode)) return;
+    const bool int_sources = mode == TextureMode::Fetch || mode == TextureMode::Size;
+    for (std::size_t i = 0; i < in.src.size(); ++i)
+      check_reg(in.src[i], int_sources ? Type::Int : Type::Float, "operand " + std::to_string(i + 1), in.loc, &in);
+    for (Reg r : in.dst) check_reg(r, mode == TextureMode::Size ? Type::Int : Type::Float, "the destination", in.loc, &in);
   }
 
   void check_noise(const Instruction& in) {

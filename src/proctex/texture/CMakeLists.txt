@@ -4,6 +4,7 @@ add_library(proctex_texture
   bake.cpp
   conventions.cpp
   evaluator.cpp
+  image_texture.cpp
   parameters.cpp
   points.cpp
   texture.cpp

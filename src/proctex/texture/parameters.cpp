@@ -4,6 +4,7 @@
 
 #include "proctex/base/error.h"
 #include "proctex/ir/printer.h"
+#include "proctex/texture/image_texture.h"
 
 namespace proctex::texture {
 
@@ -21,8 +22,9 @@ std::string default_text(const ir::Program& program, const ir::Parameter& parame
 }
 
 std::string describe_uniforms(const ir::Program& program) {
-  if (program.params.empty()) return "none";
+  if (program.params.empty() && program.textures.empty()) return "none";
   std::string text;
+  for (const ir::TextureSlot& slot : program.textures) text += (text.empty() ? "" : ", ") + slot.name + " (sampler2D: IMAGE[:repeat|clamp|mirror])";
   for (const ir::Parameter& parameter : program.params) {
     if (!text.empty()) text += ", ";
     text += parameter.name + " (" + parameter.type + ", default " +
@@ -64,6 +66,15 @@ void apply_setting(vm::ParameterValues& values, const std::string& setting) {
   if (equals == std::string::npos || equals == 0)
     throw UserError("expected NAME=VALUE; the uniforms are " + describe_uniforms(program));
   const std::string name = setting.substr(0, equals);
+  for (const ir::TextureSlot& slot : program.textures)
+    if (slot.name == name) {
+      try {
+        values.set_texture(name, load_image_texture(setting.substr(equals + 1)));
+      } catch (const UserError& e) {
+        throw UserError(std::string(e.what()) + " (sampler2D '" + name + "', line " + std::to_string(slot.loc.line) + ")");
+      }
+      return;
+    }
   const ir::Parameter* parameter = find_parameter(program, name);
   if (!parameter)
     throw UserError("the texture has no uniform '" + name + "'; its uniforms are " +

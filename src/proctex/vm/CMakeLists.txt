@@ -4,6 +4,7 @@ add_library(proctex_vm
   executable.cpp
   parameter_values.cpp
   scalar_executor.cpp
+  texture_image.cpp
   detail/batch_kernels.cpp
   detail/loop_budget.cpp
   detail/noise_binding.cpp
@@ -19,5 +20,6 @@ if(PROCTEX_BUILD_TESTS)
       vm_fields_test.cpp
       vm_noise_test.cpp
       vm_random_test.cpp
+      texture_image_test.cpp
     LIBS proctex::vm)
 endif()

@@ -10,7 +10,9 @@
 #include "proctex/vm/detail/decoded.h"
 #include "proctex/vm/detail/loop_budget.h"
 #include "proctex/vm/detail/noise_binding.h"
+#include "proctex/vm/detail/scalar_ops.h"
 #include "proctex/vm/detail/shading_io.h"
+#include "proctex/vm/detail/texture_lookup.h"
 
 namespace proctex::vm {
 
@@ -65,6 +67,7 @@ struct BatchExecutor::State {
   void run_derivative(const DecodedInstruction& in);
   void run_noise(const DecodedInstruction& in);
   void run_spline(const DecodedInstruction& in);
+  void run_texture(const DecodedInstruction& in);
 };
 
 BatchExecutor::State::State(const Executable& e, const ParameterValues& p, ExecOptions o)
@@ -162,6 +165,9 @@ void BatchExecutor::State::execute() {
         break;
       case Exec::Spline:
         run_spline(in);
+        break;
+      case Exec::Texture:
+        run_texture(in);
         break;
       case Exec::Jump:
         pc = in.target;
@@ -266,6 +272,48 @@ void BatchExecutor::State::run_noise(const DecodedInstruction& in) {
   }
   for (std::size_t k = 0; k < outs; ++k)
     std::memcpy(plane(dst[k]), results[k], n * sizeof(float));
+}
+
+void BatchExecutor::State::run_texture(const DecodedInstruction& in) {
+  const TextureImage& texture = *parameters->textures()[in.site];
+  const ir::TextureMode mode = ir::texture_mode(in.imm);
+  const ir::Reg* src = d->src(in);
+  const ir::Reg* dst = d->dst(in);
+  if (in.uniform) {  // uniform coordinates: derivatives 0, one lookup for the chunk
+    Bits in_bits[6] = {}, out_bits[4] = {};
+    for (std::uint32_t i = 0; i < in.src_count; ++i) in_bits[i] = slots[src[i]];
+    detail::texture_lookup(texture, mode, in_bits, {}, out_bits);
+    for (std::uint32_t k = 0; k < in.dst_count; ++k) set_uniform(dst[k], out_bits[k]);
+    return;
+  }
+  // Results go to scratch first: a destination may also be a source.
+  scratch_bits.resize(std::size_t{4} * kBatchLanes);
+  const bool implicit = mode == ir::TextureMode::Implicit || mode == ir::TextureMode::Bias;
+  for (std::size_t lane = 0; lane < n; ++lane) {
+    Bits in_bits[6] = {}, out_bits[4] = {};
+    for (std::uint32_t i = 0; i < in.src_count; ++i) in_bits[i] = plane(src[i])[lane];
+    detail::UvDerivatives quad;
+    if (implicit && quads) {
+      const std::size_t q = lane & ~std::size_t{3};
+      float u[4], v[4], du[4], dv[4];
+      for (std::size_t l = 0; l < 4; ++l) {
+        u[l] = std::bit_cast<float>(plane(src[0])[q + l]);
+        v[l] = std::bit_cast<float>(plane(src[1])[q + l]);
+      }
+      detail::quad_dfdx(u, du);
+      detail::quad_dfdx(v, dv);
+      quad.dudx = du[lane & 3];
+      quad.dvdx = dv[lane & 3];
+      detail::quad_dfdy(u, du);
+      detail::quad_dfdy(v, dv);
+      quad.dudy = du[lane & 3];
+      quad.dvdy = dv[lane & 3];
+    }
+    detail::texture_lookup(texture, mode, in_bits, quad, out_bits);
+    for (std::uint32_t k = 0; k < in.dst_count; ++k) scratch_bits[k * kBatchLanes + lane] = out_bits[k];
+  }
+  for (std::uint32_t k = 0; k < in.dst_count; ++k)
+    std::memcpy(plane(dst[k]), scratch_bits.data() + k * kBatchLanes, n * sizeof(Bits));
 }
 
 void BatchExecutor::State::run_spline(const DecodedInstruction& in) {

@@ -28,6 +28,7 @@ Exec exec_of(ir::Op op) {
     case ir::Op::DFdy: return Exec::DFdy;
     case ir::Op::Noise: return Exec::Noise;
     case ir::Op::Spline: return Exec::Spline;
+    case ir::Op::Texture: return Exec::Texture;
     case ir::Op::Label: return Exec::Label;
     case ir::Op::Jump: return Exec::Jump;
     case ir::Op::BranchNone: return Exec::BranchNone;
@@ -61,6 +62,14 @@ void check_instruction(const ir::Program& p, std::size_t pc, const ir::Instructi
         malformed(where(pc, in) + ": spline needs t and at least 4 knots");
       dsts = k;
       srcs = in.src.size();
+      break;
+    }
+    case ir::Op::Texture: {
+      const ir::TextureMode mode = ir::texture_mode(in.imm);
+      if (ir::texture_slot(in.imm) >= p.textures.size() || static_cast<int>(mode) >= ir::kTextureModeCount)
+        malformed(where(pc, in) + ": no such texture slot or mode");
+      dsts = ir::texture_destination_count(mode);
+      srcs = ir::texture_source_count(mode);
       break;
     }
     case ir::Op::Label:
@@ -167,6 +176,8 @@ void mark_plane_reads(const Decoded& d, const DecodedInstruction& in,
     case Exec::Spline:
       if (all_uniform(1, in.src_count)) to = 1;  // uniform knots are read from the slots
       break;
+    case Exec::Texture:
+      break;  // a varying lookup reads every source from its plane
     default:
       return;  // derivatives of uniform registers are 0; masks are read from the slots
   }
@@ -212,6 +223,9 @@ std::shared_ptr<const Decoded> decode(ir::Program program) {
       case Exec::Noise:
         out.site = in.imm;
         out.imm = d->noise_instructions++;
+        break;
+      case Exec::Texture:
+        out.site = ir::texture_slot(in.imm);
         break;
       default:
         break;

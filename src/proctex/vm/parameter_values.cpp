@@ -7,8 +7,30 @@
 
 namespace proctex::vm {
 
-ParameterValues::ParameterValues(const Executable& executable) : executable_(executable) {
+ParameterValues::ParameterValues(const Executable& executable)
+    : executable_(executable), textures_(executable.program().textures.size()) {
   reset();
+}
+
+void ParameterValues::set_texture(std::string_view name, std::shared_ptr<const TextureImage> image) {
+  const auto& slots = executable_.program().textures;
+  for (std::size_t i = 0; i < slots.size(); ++i)
+    if (slots[i].name == name) {
+      textures_[i] = std::move(image);
+      return;
+    }
+  std::string known;
+  for (const ir::TextureSlot& slot : slots) known += (known.empty() ? "" : ", ") + slot.name;
+  throw UserError("'" + std::string(name) + "' is not an image texture (sampler2D) of the texture" +
+                  (known.empty() ? std::string(" (it has none)") : "; its samplers: " + known));
+}
+
+void ParameterValues::check_textures_bound() const {
+  const auto& slots = executable_.program().textures;
+  for (std::size_t i = 0; i < slots.size(); ++i)
+    if (!textures_[i])
+      throw UserError("sampler2D '" + slots[i].name + "' (line " + std::to_string(slots[i].loc.line) +
+                      ") has no image: give one with --set " + slots[i].name + "=IMAGE");
 }
 
 void ParameterValues::reset() {

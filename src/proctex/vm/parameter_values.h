@@ -7,9 +7,11 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <memory>
 #include <vector>
 
 #include "proctex/vm/executable.h"
+#include "proctex/vm/texture_image.h"
 
 namespace proctex::vm {
 
@@ -30,6 +32,14 @@ class ParameterValues {
   void reset();
 
   std::span<const std::uint32_t> bits(std::string_view name) const;
+
+  // Binds the image texture `name` (`uniform sampler2D name;`); UserError, listing the
+  // texture's samplers, for a name that is not one.
+  void set_texture(std::string_view name, std::shared_ptr<const TextureImage> image);
+  // Per slot of program().textures: the bound image, or null.
+  const std::vector<std::shared_ptr<const TextureImage>>& textures() const { return textures_; }
+  // UserError, naming the sampler and its line, when one has no image.
+  void check_textures_bound() const;
   // Per parameter of program().params, in order: the bits of its components.
   const std::vector<std::vector<std::uint32_t>>& all_bits() const { return values_; }
   const Executable& executable() const { return executable_; }
@@ -39,6 +49,7 @@ class ParameterValues {
 
   Executable executable_;  // a copy: shares the decoded program
   std::vector<std::vector<std::uint32_t>> values_;
+  std::vector<std::shared_ptr<const TextureImage>> textures_;
 };
 
 }  // namespace proctex::vm

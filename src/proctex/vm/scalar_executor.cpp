@@ -9,6 +9,7 @@
 #include "proctex/vm/detail/noise_binding.h"
 #include "proctex/vm/detail/scalar_ops.h"
 #include "proctex/vm/detail/shading_io.h"
+#include "proctex/vm/detail/texture_lookup.h"
 
 namespace proctex::vm {
 
@@ -110,6 +111,32 @@ void ScalarExecutor::State::execute() {
           detail::noise_point(noise, site, bits.data(), out);
           for (std::size_t k = 0; k < in.dst_count; ++k) reg(dst[k], l) = out[k];
         }
+        break;
+      }
+      case Exec::Texture: {
+        const TextureImage& texture = *parameters->textures()[in.site];
+        const ir::TextureMode mode = ir::texture_mode(in.imm);
+        const ir::Reg* src = d->src(in);
+        // The quad's derivatives of u and v, as dFdx and dFdy take them (0 without a quad).
+        float du_dx[4] = {}, dv_dx[4] = {}, du_dy[4] = {}, dv_dy[4] = {};
+        if (lanes == 4 && (mode == ir::TextureMode::Implicit || mode == ir::TextureMode::Bias)) {
+          float u[4], v[4];
+          for (std::size_t l = 0; l < 4; ++l) {
+            u[l] = std::bit_cast<float>(reg(src[0], l));
+            v[l] = std::bit_cast<float>(reg(src[1], l));
+          }
+          detail::quad_dfdx(u, du_dx);
+          detail::quad_dfdx(v, dv_dx);
+          detail::quad_dfdy(u, du_dy);
+          detail::quad_dfdy(v, dv_dy);
+        }
+        Bits out[4][4];
+        for (std::size_t l = 0; l < lanes; ++l) {
+          gather(in, l);
+          detail::texture_lookup(texture, mode, bits.data(), {du_dx[l], dv_dx[l], du_dy[l], dv_dy[l]}, out[l]);
+        }
+        for (std::size_t l = 0; l < lanes; ++l)
+          for (std::size_t k = 0; k < in.dst_count; ++k) reg(dst[k], l) = out[l][k];
         break;
       }
       case Exec::Spline:

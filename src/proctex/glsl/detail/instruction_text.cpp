@@ -109,6 +109,8 @@ std::vector<std::string> InstructionWriter::statements(const ir::Instruction& in
   switch (in.op) {
     case ir::Op::Noise: return noise(in, library);
     case ir::Op::Spline: return spline(in, library);
+    case ir::Op::Texture:
+      throw GlslError(in.loc, "image textures (sampler2D) do not run on the GPU yet: bake or render the texture on the CPU");
     case ir::Op::LoopBegin: return {"ptl_ticks" + std::to_string(in.imm) + " = 0;"};
     case ir::Op::LoopTick: {
       // The VM fails once the counter passes the budget; a shader cannot fail, so the pixel

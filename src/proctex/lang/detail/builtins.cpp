@@ -93,6 +93,11 @@ const std::vector<BuiltinRow>& rows() {
     return BuiltinRow{name, sig, lower, op, nullptr, 1, foldable};
   };
 
+  auto texture = [](std::string_view name, std::string_view sig, ir::TextureMode mode) {
+    return BuiltinRow{name, sig, Lower::Texture, Op::Texture, nullptr, 1, false, mode};
+  };
+  using ir::TextureMode;
+
   static const std::vector<BuiltinRow> table = {
       // Angle and trigonometry.
       special("radians", "TT", Lower::Radians), special("degrees", "TT", Lower::Degrees),
@@ -144,6 +149,12 @@ const std::vector<BuiltinRow>& rows() {
       special("dFdx", "TT", Lower::Map, Op::DFdx, false),
       special("dFdy", "TT", Lower::Map, Op::DFdy, false),
       special("fwidth", "TT", Lower::Fwidth, Op::Mov, false),
+      // Image textures (GLSL ES 3.00's names and 1.00's), filtered as GL filters.
+      texture("texture", "4s2", TextureMode::Implicit), texture("texture", "4s2f", TextureMode::Bias),
+      texture("texture2D", "4s2", TextureMode::Implicit), texture("texture2D", "4s2f", TextureMode::Bias),
+      texture("textureLod", "4s2f", TextureMode::Lod), texture("texture2DLod", "4s2f", TextureMode::Lod),
+      texture("textureGrad", "4s222", TextureMode::Grad), texture("texture2DGradEXT", "4s222", TextureMode::Grad),
+      texture("texelFetch", "4sji", TextureMode::Fetch), texture("textureSize", "jsi", TextureMode::Size),
       // Texture building blocks.
       map("pulse", "TTTT", Op::Pulse), map("pulse", "TffT", Op::Pulse),
       map("boxstep", "TTTT", Op::Boxstep), map("boxstep", "TffT", Op::Boxstep),
@@ -233,6 +244,8 @@ std::string_view generic_name(char letter) {
     case 'S': return "mat";
     case 'r':
     case 'c': return "vec";
+    case 's': return "sampler2D";
+    case 'j': return "ivec2";
     default: return "?";
   }
 }
@@ -309,6 +322,8 @@ Type builtin_type(const BuiltinRow& row, int index, const BuiltinShape& s, bool*
     case 'S': return Type::matrix(s.n, s.n);
     case 'r': return Type::vector(Base::Float, s.rows);
     case 'c': return Type::vector(Base::Float, s.cols);
+    case 's': return Type::scalar(Base::Sampler2D);
+    case 'j': return Type::vector(Base::Int, 2);
     default: return Type::error();
   }
 }

@@ -9,6 +9,7 @@
 //   V vec2-4                    J ivec2-4        Z bvec2-4       2 3 4  vec2, vec3, vec4
 //   M matCxR (any)              N matRxC (M's transpose)         S square matN
 //   r vecR (a column of M)      c vecC (a row of M)
+//   s sampler2D                 j ivec2
 // All letters of one row share one size n (1..4, or 2..4 with V J Z or min_n) and one C x R.
 #include <array>
 #include <cstdint>
@@ -26,7 +27,7 @@ enum class Lower : std::uint8_t {
   Map,  // component-wise `op` over the operands, scalars broadcast
   Radians, Degrees, Modf, Length, Distance, Dot, Cross, Normalize, FaceForward, Reflect,
   Refract, OuterProduct, Transpose, Determinant, Inverse, Any, All, MixBool, IClamp, Fwidth,
-  FilteredStep, FilteredPulse, Noise
+  FilteredStep, FilteredPulse, Noise, Texture
 };
 
 // How a noise built-in becomes `noise` instructions.
@@ -52,6 +53,7 @@ struct BuiltinRow {
   const NoiseForm* noise = nullptr;
   int min_n = 1;
   bool foldable = true;  // may appear in a constant expression
+  ir::TextureMode texture_mode = ir::TextureMode::Implicit;  // Lower::Texture
 };
 
 // One instantiation of a row's generic letters.

@@ -29,6 +29,7 @@ Type keyword_type(Tok kind) {
     case Tok::KwMat3x3: return Type::matrix(3, 3);
     case Tok::KwMat4:
     case Tok::KwMat4x4: return Type::matrix(4, 4);
+    case Tok::KwSampler2D: return Type::scalar(Base::Sampler2D);
     case Tok::KwMat2x3: return Type::matrix(2, 3);
     case Tok::KwMat2x4: return Type::matrix(2, 4);
     case Tok::KwMat3x2: return Type::matrix(3, 2);
@@ -151,6 +152,7 @@ const StructInfo* Checker::declare_struct(StructDecl& decl) {
       Type t = apply_array(base, d.is_array, d.array_size.get(), d.loc, 0);
       if (d.is_array && !d.array_size) error(d.loc, "struct member arrays need a size");
       if (t.is_void()) error(d.loc, "struct member '" + d.name + "' cannot be void");
+      if (t.base == Base::Sampler2D) error(d.loc, "struct member '" + d.name + "' cannot be a sampler2D");
       for (const Field& f : info.fields)
         if (f.name == d.name) error(d.loc, "duplicate struct member '" + d.name + "'");
       info.fields.push_back(Field{d.name, t, info.components});
@@ -176,6 +178,11 @@ VarSymbol* Checker::declare_variable(VarDecl& decl, Declarator& d, Storage stora
   Type t = apply_array(decl.type.resolved, d.is_array, d.array_size.get(), d.loc, inferred);
   if (t.is_void()) {
     error(d.loc, "variable '" + d.name + "' declared void");
+    t = Type::error();
+  }
+  if (t.base == Base::Sampler2D && (storage != Storage::Uniform || !global || t.is_array() || d.init)) {
+    error(d.loc, "'" + d.name + "': a sampler2D is declared only as `uniform sampler2D " + d.name +
+                     ";` (at global scope, one image, no value: --set " + d.name + "=IMAGE binds it)");
     t = Type::error();
   }
   if (VarSymbol* previous = scopes_.find_local(d.name)) {
@@ -299,10 +306,18 @@ void Checker::local_declaration(VarDecl& decl) {
 
 void Checker::function(FunctionDecl& fn) {
   Type ret = resolve_type(fn.ret);
+  if (ret.base == Base::Sampler2D) {
+    error(fn.loc, "function '" + fn.name + "' cannot return a sampler2D");
+    ret = Type::error();
+  }
   std::vector<Type> params;
   std::vector<ParamDir> dirs;
   for (Param& p : fn.params) {
     Type t = resolve_type(p.type);
+    if (t.base == Base::Sampler2D) {
+      error(p.loc, "parameter '" + p.name + "': PTL does not pass samplers to functions; use the uniform directly");
+      t = Type::error();
+    }
     if (t.is_void()) {
       error(p.loc, "parameter '" + p.name + "' cannot be void");
       t = Type::error();

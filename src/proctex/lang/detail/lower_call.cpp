@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <numbers>
 
 #include "proctex/lang/detail/builtins.h"
@@ -106,8 +107,27 @@ Value Lowerer::spline(const Expr& e) {
   return out;
 }
 
+Value Lowerer::texture(const Expr& e) {
+  const BuiltinRow& row = *e.builtin;
+  // The checker typed the first argument sampler2D, which only a sampler uniform's name is.
+  const auto slot = texture_slots_.find(e.args[0]->var);
+  if (e.args[0]->kind != ExprKind::Ident || slot == texture_slots_.end())
+    throw std::logic_error("texture lookup without a sampler uniform");
+  std::vector<Reg> src;
+  for (std::size_t i = 1; i < e.args.size(); ++i) {
+    const Value v = expr(*e.args[i]);
+    src.insert(src.end(), v.regs.begin(), v.regs.end());
+  }
+  Value out{e.type, {}};
+  const ir::Type component = row.texture_mode == ir::TextureMode::Size ? ir::Type::Int : kF;
+  for (std::size_t k = 0; k < ir::texture_destination_count(row.texture_mode); ++k) out.regs.push_back(fresh(component));
+  emit(Op::Texture, out.regs, std::move(src), ir::texture_imm(slot->second, row.texture_mode), e.loc);
+  return out;
+}
+
 Value Lowerer::builtin(const Expr& e) {
   const BuiltinRow& row = *e.builtin;
+  if (row.lower == Lower::Texture) return texture(e);
   const BuiltinShape shape{e.builtin_n, e.builtin_cols, e.builtin_rows};
   const SourceLoc loc = e.loc;
   std::vector<Value> args;
@@ -285,6 +305,7 @@ Value Lowerer::builtin(const Expr& e) {
       return out;
     }
     case Lower::Noise: return noise(e, args);
+    case Lower::Texture: return texture(e);  // handled above; here for the switch
   }
   return zeros(result);
 }

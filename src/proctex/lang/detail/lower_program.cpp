@@ -80,6 +80,11 @@ ir::Program lower_program(const CheckedProgram& checked, std::string_view source
         break;
       }
       case Storage::Uniform: {
+        if (symbol.type.base == Base::Sampler2D) {
+          lower.texture_slots_[&symbol] = static_cast<std::uint32_t>(program.textures.size());
+          program.textures.push_back(ir::TextureSlot{symbol.name, symbol.loc});
+          break;
+        }
         std::vector<ir::Type> types;
         component_types(symbol.type, types);
         ir::Parameter param;

@@ -121,6 +121,7 @@ class Lowerer {
   Value call(const Expr& e);
   Value inline_call(const Expr& e);
   Value builtin(const Expr& e);
+  Value texture(const Expr& e);  // a texture lookup: one `texture` instruction
   Value noise(const Expr& e, std::vector<Value>& args);
   Value spline(const Expr& e);
 
@@ -144,6 +145,7 @@ class Lowerer {
   ir::Program& p_;
   const ir::ConstantEvaluator& evaluate_;  // constant index expressions
   std::unordered_map<const void*, VarState> vars_;
+  std::unordered_map<const VarSymbol*, std::uint32_t> texture_slots_;  // sampler uniforms
   std::vector<MaskContext> ctx_;
   int region_ = 0;
   std::optional<Reg> discard_;

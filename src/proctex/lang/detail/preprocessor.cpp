@@ -19,8 +19,8 @@ namespace {
 constexpr std::size_t kMaxExpansions = 4 * kMaxTokens;
 
 // GLSL words that PTL does not support; an error rather than a confusing "not declared".
-constexpr std::array<std::string_view, 14> kUnsupportedWords = {
-    "uint",   "uvec2", "uvec3",   "uvec4", "sampler2D", "sampler3D", "samplerCube",
+constexpr std::array<std::string_view, 13> kUnsupportedWords = {
+    "uint",   "uvec2", "uvec3",   "uvec4", "sampler3D", "samplerCube",
     "switch", "case",  "default", "goto",  "attribute", "double",    "isampler2D"};
 
 // Extensions whose features PTL has anyway, so that enabling them changes nothing.

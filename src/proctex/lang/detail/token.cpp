@@ -8,6 +8,7 @@ std::string_view spelling(Tok kind) {
     case Tok::Identifier: return "identifier";
     case Tok::IntLiteral: return "integer literal";
     case Tok::FloatLiteral: return "floating-point literal";
+    case Tok::Invalid: return "invalid token";
 #define PROCTEX_LANG_TOK_CASE(id, text) \
   case Tok::id: return text;
       PROCTEX_LANG_PUNCTUATORS(PROCTEX_LANG_TOK_CASE) PROCTEX_LANG_KEYWORDS(PROCTEX_LANG_TOK_CASE)
@@ -24,7 +25,7 @@ std::string describe(Tok kind) {
 }
 
 bool is_type_keyword(Tok kind) {
-  return kind >= Tok::KwVoid && kind <= Tok::KwMat4x4;
+  return kind >= Tok::KwVoid && kind <= Tok::KwSampler2D;
 }
 
 bool is_ignored_qualifier(Tok kind) {

@@ -30,6 +30,7 @@ namespace proctex::lang::detail {
   X(KwMat2x2, "mat2x2") X(KwMat2x3, "mat2x3") X(KwMat2x4, "mat2x4")                  \
   X(KwMat3x2, "mat3x2") X(KwMat3x3, "mat3x3") X(KwMat3x4, "mat3x4")                  \
   X(KwMat4x2, "mat4x2") X(KwMat4x3, "mat4x3") X(KwMat4x4, "mat4x4")                  \
+  X(KwSampler2D, "sampler2D")                                                        \
   X(KwStruct, "struct") X(KwConst, "const") X(KwUniform, "uniform") X(KwIn, "in")    \
   X(KwOut, "out") X(KwInout, "inout") X(KwVarying, "varying")                        \
   X(KwHighp, "highp") X(KwMediump, "mediump") X(KwLowp, "lowp")                      \

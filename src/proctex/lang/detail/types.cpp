@@ -18,7 +18,8 @@ int Type::components() const {
   int one = 0;
   switch (base) {
     case Base::Error:
-    case Base::Void: one = 0; break;
+    case Base::Void:
+    case Base::Sampler2D: one = 0; break;  // bound by name (ir::TextureSlot), held in no register
     case Base::Struct: one = def ? def->components : 0; break;
     default: one = cols * rows; break;
   }
@@ -31,6 +32,7 @@ std::string Type::name() const {
     case Base::Error: return "<error>";
     case Base::Void: out = "void"; break;
     case Base::Struct: out = def ? def->name : "struct"; break;
+    case Base::Sampler2D: out = "sampler2D"; break;
     case Base::Bool:
     case Base::Int:
     case Base::Float: {

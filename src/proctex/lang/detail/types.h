@@ -10,7 +10,8 @@
 
 namespace proctex::lang::detail {
 
-enum class Base : std::uint8_t { Error, Void, Bool, Int, Float, Struct };
+// Sampler2D: an image texture (`uniform sampler2D tex;`), which only texture functions take.
+enum class Base : std::uint8_t { Error, Void, Bool, Int, Float, Struct, Sampler2D };
 
 struct StructInfo;
 

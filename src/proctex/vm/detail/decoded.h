@@ -22,6 +22,7 @@ enum class Exec : std::uint8_t {
   DFdy,
   Noise,
   Spline,
+  Texture,
   Label,
   Jump,
   BranchNone,
@@ -41,7 +42,7 @@ struct DecodedInstruction {
   // Noise: the executor's cache slot for this instruction.
   std::uint32_t imm = 0;
   std::uint32_t target = 0;  // Jump, BranchNone, BranchAny: the pc of the label
-  std::uint32_t site = 0;    // Noise: index into Program::noise_sites
+  std::uint32_t site = 0;    // Noise: index into Program::noise_sites; Texture: the slot
   LaneFunction lane = nullptr;
   BatchKernel kernel = nullptr;
   SourceLoc loc;

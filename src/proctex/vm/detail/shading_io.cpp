@@ -27,6 +27,7 @@ void check_parameters(const Executable& executable, const ParameterValues& param
   if (&parameters.executable().decoded() != &executable.decoded()) {
     throw std::invalid_argument("ParameterValues made for another Executable");
   }
+  parameters.check_textures_bound();
 }
 
 void resolve_fields(const Decoded& d, const ShadingBatch& batch, std::vector<const float*>& field_arrays) {

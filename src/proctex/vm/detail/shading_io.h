@@ -55,7 +55,8 @@ void resolve_fields(const Decoded& d, const ShadingBatch& batch, std::vector<con
 // The program outputs that out.other asks for, in its order; UserError for a name it lacks.
 std::vector<const ir::Output*> named_outputs(const Executable& executable, const OutputBatch& out);
 
-// Parameter values must be made for the executable they are used with.
+// Parameter values must be made for the executable they are used with, and bind every image
+// texture (UserError naming the sampler otherwise).
 void check_parameters(const Executable& executable, const ParameterValues& parameters);
 
 // Checks what the executors assume of a batch (quads need count % 4 == 0, field names are

@@ -1,0 +1,21 @@
+#pragma once
+// Image files as image textures (`uniform sampler2D tex;`, bound with --set tex=FILE[:WRAP]):
+// read, decoded to linear RGBA and given their mip pyramid (vm/texture_image.h).
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "proctex/vm/texture_image.h"
+
+namespace proctex::texture {
+
+// `path`'s image as a texture. PNG, JPEG and TIFF hold sRGB-encoded colour, which is decoded to
+// linear (alpha stays as stored); EXR and NPY hold linear values, kept as they are. Grey becomes
+// (g, g, g, 1), grey and alpha (g, g, g, a), RGB (r, g, b, 1). UserError starting with the path
+// for a file that cannot be read or has non-finite values.
+std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem::path& path, vm::TextureWrap wrap);
+
+// "FILE" or "FILE:repeat|clamp|mirror" (repeat by default, as GL's default wrap).
+std::shared_ptr<const vm::TextureImage> load_image_texture(const std::string& binding);
+
+}  // namespace proctex::texture

@@ -61,6 +61,8 @@ void print_info(const InfoArgs& a) {
       if (ir::bound_convention(parameter)) u["convention"] = true;
       info["uniforms"].push_back(u);
     }
+    info["textures"] = nlohmann::json::array();  // sampler2D uniforms, bound with --set NAME=IMAGE
+    for (const ir::TextureSlot& slot : program.textures) info["textures"].push_back(slot.name);
     std::printf("%s\n", info.dump(2).c_str());
     return;
   }
@@ -84,6 +86,9 @@ void print_info(const InfoArgs& a) {
     std::printf("  uniform:  %s %s = %s\n", parameter.type.c_str(), parameter.name.c_str(),
                 texture::default_text(program, parameter).c_str());
   }
+  for (const ir::TextureSlot& slot : program.textures)
+    std::printf("  uniform:  sampler2D %s (an image: --set %s=IMAGE[:repeat|clamp|mirror])\n", slot.name.c_str(),
+                slot.name.c_str());
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 #include "proctex/image/image.h"
 #include "proctex/texture/bake.h"
 #include "proctex/texture/conventions.h"
+#include "proctex/texture/image_texture.h"
+#include "proctex/texture/parameters.h"
 #include "proctex/texture/points.h"
 #include "proctex/texture/texture.h"
 #include "proctex/vm/parameter_values.h"
@@ -60,13 +62,17 @@ class PyTexture {
 
   void set(const py::kwargs& kw) {
     for (const auto& [key, value] : kw) {
+      const std::string name = py::str(key);
+      if (is_sampler(name)) {
+        set_texture(name, value);
+        continue;
+      }
       std::vector<double> numbers;
       if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value)) {
         for (const py::handle item : value) numbers.push_back(item.cast<double>());
       } else {
         numbers.push_back(value.cast<double>());
       }
-      const std::string name = py::str(key);
       parameters_->set(name, numbers);
       if (std::find(set_names_.begin(), set_names_.end(), name) == set_names_.end()) set_names_.push_back(name);
     }
@@ -138,6 +144,24 @@ class PyTexture {
   std::string file_name() const { return texture_->file_name(); }
 
  private:
+  bool is_sampler(const std::string& name) const {
+    for (const ir::TextureSlot& slot : texture_->program().textures)
+      if (slot.name == name) return true;
+    return false;
+  }
+
+  // An image file ("FILE[:WRAP]", as --set takes it), or an (h, w[, c]) array of linear values
+  // (row 0 the top, as bake returns them) with repeat wrapping.
+  void set_texture(const std::string& name, const py::handle& value) {
+    if (py::isinstance<py::str>(value)) {
+      texture::apply_setting(*parameters_, name + "=" + value.cast<std::string>());
+    } else {
+      const image::Image image = array_image(py::reinterpret_borrow<py::object>(value), name.c_str());
+      parameters_->set_texture(name, texture::make_image_texture(image, vm::TextureWrap::Repeat, false, name));
+    }
+    if (std::find(set_names_.begin(), set_names_.end(), name) == set_names_.end()) set_names_.push_back(name);
+  }
+
   std::shared_ptr<const texture::Texture> texture_;
   std::unique_ptr<vm::ParameterValues> parameters_;
   std::vector<std::string> set_names_;  // uniforms set by the caller, which conventions leave alone

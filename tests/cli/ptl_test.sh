@@ -171,5 +171,40 @@ expect_error 2 "--frame -2: must not be negative" render "$pasted/shadertoy_plas
 "$proctex" render "$pasted/shadertoy_plasma.glsl" --object sphere --size 16x12 --time 1 -o "$dir/plasma.png" 2>/dev/null \
   || fail "a Shadertoy shader does not render on an object"
 
+# Image textures: a 64x64 one-texel checkerboard sampled with texture() over 8x8 pixels is
+# mipmapped to its mean (0.5 in linear light, from 0 and 1), and without mipmaps (textureLod 0)
+# every pixel is black or white; errors name the sampler and its line.
+/usr/bin/python3 - "$dir/checker.png" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+y, x = np.mgrid[0:64, 0:64]
+Image.fromarray((((x + y) % 2) * 255).astype(np.uint8)).save(sys.argv[1])
+PY
+cat >"$dir/sampled.ptl" <<'EOF2'
+uniform sampler2D image;
+uniform float Lod = -1.0;
+void main() {
+  vec2 uv = (floor(gl_FragCoord.xy) * 8.0 + 0.5) / 64.0;  // texel centres, 8 texels per pixel
+  gl_FragColor = Lod < 0.0 ? texture(image, uv) : textureLod(image, uv, Lod);
+}
+EOF2
+"$proctex" bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/checker.png" -o "$dir/mip.npy" 2>/dev/null || fail "bake with an image texture"
+"$proctex" bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/checker.png" --set Lod=0 -o "$dir/nomip.npy" 2>/dev/null
+/usr/bin/python3 - "$dir/mip.npy" "$dir/nomip.npy" <<'PY' || fail "image textures are not mipmapped (or textureLod 0 is)"
+import sys
+import numpy as np
+mip, nomip = np.load(sys.argv[1])[..., :3], np.load(sys.argv[2])[..., :3]
+assert np.allclose(mip, 0.5, atol=1e-4), mip.min()
+assert set(np.unique(nomip.round(4))) <= {0.0, 1.0}, np.unique(nomip)
+PY
+expect_error 2 "sampler2D 'image' (line 1) has no image: give one with --set image=IMAGE" bake "$dir/sampled.ptl" --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "missing.png: no such file (sampler2D 'image', line 1)" bake "$dir/sampled.ptl" --set image="$dir/missing.png" --size 8x8 -o "$dir/out/x.png"
+expect_error 2 "'x.png' is not a number" bake "$dir/sampled.ptl" --set Lod=x.png --size 8x8 -o "$dir/out/x.png"
+printf 'uniform sampler2D a = 1.0;\nvoid f(sampler2D s) {}\nvoid main() { sampler2D b; gl_FragColor = vec4(1.0); }\n' >"$dir/badsampler.ptl"
+expect_failure 1 "1:19: error: 'a': a sampler2D is declared only as" check "$dir/badsampler.ptl"
+expect_failure 1 "2:18: error: parameter 's': PTL does not pass samplers to functions" check "$dir/badsampler.ptl"
+expect_failure 1 "image textures (sampler2D) do not run on the GPU yet" glsl "$dir/sampled.ptl"
+
 [ "$failures" -eq 0 ] && echo "ptl cli: all passed"
 exit $((failures > 0))

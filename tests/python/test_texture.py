@@ -96,3 +96,31 @@ def test_no_leaks_over_10000_calls():
     assert resident_kib() - before < 8 * 1024
     a = t.bake(4)
     assert a.flags.owndata is False and a.base is not None  # a view of the image, not a copy
+
+
+SAMPLED = """
+uniform sampler2D image;
+void main() {
+  gl_FragColor = textureLod(image, (floor(gl_FragCoord.xy) + 0.5) / 4.0, 0.0);
+}
+"""
+
+
+def test_image_textures_from_arrays_and_files(tmp_path):
+    from PIL import Image
+    values = np.linspace(0, 1, 4 * 4 * 3, dtype=np.float32).reshape(4, 4, 3)
+    t = proctex.Texture(SAMPLED, image=values)  # an array: linear values, row 0 the top
+    assert np.allclose(t.bake(4)[..., :3], values, atol=1e-6)
+    assert np.all(t.bake(4)[..., 3] == 1)
+    png = tmp_path / "image.png"
+    Image.fromarray((values * 255).round().astype(np.uint8)).save(png)
+    t.set(image=str(png))  # a file: 8-bit colour decoded from sRGB, as --set image=FILE
+    srgb = (values * 255).round() / 255
+    linear = np.where(srgb <= 0.04045, srgb / 12.92, ((srgb + 0.055) / 1.055) ** 2.4)
+    assert np.allclose(t.bake(4)[..., :3], linear, atol=1e-5)
+    with pytest.raises(proctex.Error, match="no such file"):
+        t.set(image=str(tmp_path / "missing.png"))
+    with pytest.raises(proctex.Error, match=r"\(h, w\) or \(h, w, 1..4\)"):
+        t.set(image=np.zeros((4, 4, 7)))
+    with pytest.raises(proctex.Error, match="has no image"):
+        proctex.Texture(SAMPLED).bake(4)

@@ -9,7 +9,7 @@ namespace {
 
 // glslCanvas: github.com/patriciogonzalezvivo/glslCanvas (README, "uniforms"); Shadertoy:
 // shadertoy.com/howto ("Shader Inputs").
-constexpr std::array<ConventionUniform, 15> kUniforms = {{
+constexpr std::array<ConventionUniform, 19> kUniforms = {{
     {"u_resolution", "vec2", ShaderTool::GlslCanvas},
     {"u_time", "float", ShaderTool::GlslCanvas},
     {"u_delta", "float", ShaderTool::GlslCanvas},
@@ -25,6 +25,11 @@ constexpr std::array<ConventionUniform, 15> kUniforms = {{
     {"iSampleRate", "float", ShaderTool::Shadertoy},
     {"iChannelTime", "float[4]", ShaderTool::Shadertoy},
     {"iChannelResolution", "vec3[4]", ShaderTool::Shadertoy},
+    // Images: declared for a Shadertoy shader that uses them; bound by the user (--set).
+    {"iChannel0", "sampler2D", ShaderTool::Shadertoy},
+    {"iChannel1", "sampler2D", ShaderTool::Shadertoy},
+    {"iChannel2", "sampler2D", ShaderTool::Shadertoy},
+    {"iChannel3", "sampler2D", ShaderTool::Shadertoy},
 }};
 
 }  // namespace

@@ -21,9 +21,8 @@ bool is_linear_format(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem::path& path, vm::TextureWrap wrap) {
-  const image::Image image = image::read_image(path);
-  const bool decode = !is_linear_format(path);
+std::shared_ptr<const vm::TextureImage> make_image_texture(const image::Image& image, vm::TextureWrap wrap, bool srgb,
+                                                           const std::string& what) {
   const std::size_t pixels = image.pixel_count();
   const int c = image.channels;
   std::vector<float> rgba(pixels * 4);
@@ -34,12 +33,16 @@ std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem
     if (c == 2) out[3] = p[1];
     if (c >= 4) out[3] = p[3];
     for (int k = 0; k < 4; ++k) {
-      if (!std::isfinite(out[k])) throw UserError(path.string() + ": the image has non-finite values");
+      if (!std::isfinite(out[k])) throw UserError(what + ": the image has non-finite values");
       // Colour is decoded from sRGB; alpha is linear in every format.
-      rgba[i * 4 + static_cast<std::size_t>(k)] = decode && k < 3 ? decode_srgb(out[k]) : out[k];
+      rgba[i * 4 + static_cast<std::size_t>(k)] = srgb && k < 3 ? decode_srgb(out[k]) : out[k];
     }
   }
   return vm::make_texture(image.width, image.height, rgba, wrap);
+}
+
+std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem::path& path, vm::TextureWrap wrap) {
+  return make_image_texture(image::read_image(path), wrap, !is_linear_format(path), path.string());
 }
 
 std::shared_ptr<const vm::TextureImage> load_image_texture(const std::string& binding) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "proctex/image/image.h"
 #include "proctex/vm/texture_image.h"
 
 namespace proctex::texture {
@@ -14,6 +15,11 @@ namespace proctex::texture {
 // (g, g, g, 1), grey and alpha (g, g, g, a), RGB (r, g, b, 1). UserError starting with the path
 // for a file that cannot be read or has non-finite values.
 std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem::path& path, vm::TextureWrap wrap);
+
+// An image in memory as a texture, its colour decoded from sRGB when `srgb`; UserError starting
+// with `what` for non-finite values.
+std::shared_ptr<const vm::TextureImage> make_image_texture(const image::Image& image, vm::TextureWrap wrap, bool srgb,
+                                                           const std::string& what);
 
 // "FILE" or "FILE:repeat|clamp|mirror" (repeat by default, as GL's default wrap).
 std::shared_ptr<const vm::TextureImage> load_image_texture(const std::string& binding);

@@ -172,6 +172,22 @@ spawn expect_error 2 "type.toml:3:10: objects\[0\].radius: expected a number, go
 spawn expect_error 2 "texture.toml:3:11: objects\[0\].texture: file not found: '$root/nosuch.ptl'" \
   render "$root/texture.toml" -o $o
 spawn expect_error 2 "nosuch.toml: cannot open: No such file or directory" render "$root/nosuch.toml" -o $o
+# Image textures in scene files: [objects.textures] NAME = "IMAGE[:WRAP]", relative to the scene.
+printf '[[objects]]\nshape = "sphere"\ntexture = "%s"\n[objects.textures]\nimage = "nosuch.png"\n' \
+  "$examples/textures/image_wrap.ptl" >"$root/noimage.toml"
+spawn expect_error 2 "noimage.toml:5:9: objects\[0\].textures.image: file not found: '$root/nosuch.png'" \
+  render "$root/noimage.toml" -o $o
+printf '[[objects]]\nshape = "sphere"\n[objects.textures]\nimage = "x.png"\n' >"$root/notexture.toml"
+spawn expect_error 2 "objects\[0\].textures: binds the images of a texture, but the object has no texture" \
+  render "$root/notexture.toml" -o $o
+printf '[[objects]]\nshape = "sphere"\ntexture = "%s"\n' "$examples/textures/image_wrap.ptl" >"$root/unbound.toml"
+spawn expect_error 2 "sampler2D 'image' (line 7) has no image" render "$root/unbound.toml" -o $o
+image_vase() {
+  "$proctex" render "$examples/scenes/gallery/image_vase.toml" --size 48x48 --spp 1 -o "$dir/vase.png" 2>"$dir/log" \
+    || fail "image_vase.toml does not render: $(cat "$dir/log")"
+  is_png "$dir/vase.png" || fail "image_vase.toml wrote no PNG"
+}
+spawn image_vase
 
 wait
 for ((k = 1; k <= started; k++)); do

@@ -22,10 +22,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 RUN_FRAGMENT = os.path.join(ROOT, "web", "tools", "run_fragment.mjs")
 TARGETS = ["webgl2", "glsl330", "shadertoy"]
-# Textures whose inputs only a mesh supplies; the message is what the user sees.
+# Textures whose inputs only a mesh supplies, or that read images (not on the GPU yet); the
+# message is what the user sees.
 EXPECTED_REFUSALS = {
     "rd_spots.ptl": "surface field",
     "surface_colour.ptl": "surface field",
+    "image_wrap.ptl": "image textures (sampler2D) do not run on the GPU yet",
 }
 SIZE = 64
 # Textures whose filter widths come from fwidth() along sharp edges. The VM takes fine

@@ -73,7 +73,7 @@ constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
                                            "color", "intensity", "shadows"};
 constexpr std::string_view kObjectKeys[] = {
     "name", "shape",     "radius", "minor_radius", "height",  "half_size",  "size",     "axis",
-    "profile", "file", "translate", "rotate", "scale", "texture", "parameters", "material",
+    "profile", "file", "translate", "rotate", "scale", "texture", "parameters", "textures", "material",
     "deform", "fields"};
 constexpr std::string_view kMaterialKeys[] = {
     "diffuse", "specular", "roughness", "reflectivity", "transmission", "ior", "color"};
@@ -473,6 +473,13 @@ class SceneReader {
       read_parameters(read_table(*node, prefix + ".parameters"), prefix + ".parameters",
                       object.parameters, object.parameter_origins);
     }
+    if (const toml::node* node = table.get("textures")) {
+      if (object.texture.empty())
+        fail(key_of(table, "textures").source().begin, prefix + ".textures",
+             "binds the images of a texture, but the object has no texture");
+      read_textures(read_table(*node, prefix + ".textures"), prefix + ".textures", object.parameters,
+                    object.parameter_origins);
+    }
     if (const toml::node* node = table.get("material"))
       object.material =
           read_material(read_table(*node, prefix + ".material"), prefix + ".material");
@@ -652,6 +659,23 @@ class SceneReader {
     for (Setting& setting : settings) {
       parameters.push_back(std::move(setting.text));
       origins.push_back(origin(setting.where, setting.key));
+    }
+  }
+
+  // [objects.textures]: NAME = "IMAGE" or "IMAGE:repeat|clamp|mirror" for each sampler2D of the
+  // texture, the image relative to the scene file; as "NAME=IMAGE" settings like --set's.
+  void read_textures(const toml::table& table, const std::string& prefix, std::vector<std::string>& parameters,
+                     std::vector<std::string>& origins) const {
+    for (const auto& [name, value] : table) {
+      const std::string key = join_key(prefix, name.str());
+      if (!is_identifier(name.str())) fail(name.source().begin, key, "not a sampler name");
+      std::string file = read_string(value, key), wrap;
+      if (const std::size_t colon = file.rfind(':'); colon != std::string::npos) {
+        const std::string suffix = file.substr(colon + 1);
+        if (suffix == "repeat" || suffix == "clamp" || suffix == "mirror") wrap = ":" + suffix, file.resize(colon);
+      }
+      parameters.push_back(std::string(name.str()) + "=" + existing_file(value, key, file) + wrap);
+      origins.push_back(origin(name.source().begin, key));
     }
   }
 

@@ -80,7 +80,7 @@ nlohmann::json compile_to_json(const std::string& source, const std::string& nam
                                const glsl::EmitOptions& options) {
   nlohmann::json out = {{"glsl", nullptr}, {"diagnostics", nlohmann::json::array()},
                         {"uniforms", nlohmann::json::array()}, {"varyings", nlohmann::json::array()},
-                        {"reads_time", false}};
+                        {"reads_time", false}, {"textures", nlohmann::json::array()}};
   const texture::CompileResult compiled = texture::Texture::compile(source, name);
   for (const Diagnostic& d : compiled.diagnostics) out["diagnostics"].push_back(diagnostic_json(source, d));
   if (!compiled.texture) return out;
@@ -90,6 +90,7 @@ nlohmann::json compile_to_json(const std::string& source, const std::string& nam
     out["glsl"] = shader.source;
     out["varyings"] = shader.varyings;
     out["reads_time"] = shader.reads_time;
+    out["textures"] = shader.textures;
   } catch (const glsl::GlslError& e) {
     out["diagnostics"].push_back(diagnostic_json(source, Diagnostic{Severity::Error, e.loc(), e.what()}));
     return out;

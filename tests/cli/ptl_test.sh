@@ -204,7 +204,10 @@ expect_error 2 "'x.png' is not a number" bake "$dir/sampled.ptl" --set Lod=x.png
 printf 'uniform sampler2D a = 1.0;\nvoid f(sampler2D s) {}\nvoid main() { sampler2D b; gl_FragColor = vec4(1.0); }\n' >"$dir/badsampler.ptl"
 expect_failure 1 "1:19: error: 'a': a sampler2D is declared only as" check "$dir/badsampler.ptl"
 expect_failure 1 "2:18: error: parameter 's': PTL does not pass samplers to functions" check "$dir/badsampler.ptl"
-expect_failure 1 "image textures (sampler2D) do not run on the GPU yet" glsl "$dir/sampled.ptl"
+"$proctex" glsl "$dir/sampled.ptl" >"$dir/sampled.frag" 2>&1 || fail "proctex glsl of an image texture: $(cat "$dir/sampled.frag")"
+grep -q "^uniform sampler2D image;" "$dir/sampled.frag" && grep -q "texture(image, vec2(" "$dir/sampled.frag" \
+  && grep -q "textureLod(image, vec2(" "$dir/sampled.frag" || fail "the GLSL does not sample the image: $(cat "$dir/sampled.frag")"
+expect_failure 1 "Shadertoy binds images only as iChannel0 to iChannel3" glsl "$dir/sampled.ptl" --target shadertoy
 
 [ "$failures" -eq 0 ] && echo "ptl cli: all passed"
 exit $((failures > 0))

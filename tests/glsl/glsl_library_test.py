@@ -22,14 +22,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 RUN_FRAGMENT = os.path.join(ROOT, "web", "tools", "run_fragment.mjs")
 TARGETS = ["webgl2", "glsl330", "shadertoy"]
-# Textures whose inputs only a mesh supplies, or that read images (not on the GPU yet); the
-# message is what the user sees.
+# Textures whose inputs only a mesh supplies; the message is what the user sees.
 EXPECTED_REFUSALS = {
     "rd_spots.ptl": "surface field",
     "surface_colour.ptl": "surface field",
-    "image_wrap.ptl": "image textures (sampler2D) do not run on the GPU yet",
 }
 SIZE = 64
+# Images the library's image textures are shown with, on the CPU (--set) and the GPU alike.
+IMAGES = {"image_wrap.ptl": [{"name": "image", "file": os.path.join(ROOT, "examples", "exemplars", "bricks.png")}]}
 # Textures whose filter widths come from fwidth() along sharp edges. The VM takes fine
 # derivatives (each row and column of a 2x2 quad its own difference, vm/detail/scalar_ops.h);
 # WebGL2 has no dFdxFine, and SwiftShader, like many GPUs, takes coarse ones (one difference per
@@ -76,9 +76,15 @@ def library(textures):
     return sorted(f for f in os.listdir(textures) if f.endswith(".ptl"))
 
 
-def refused(name, result):
+# Refusals for one target only: Shadertoy takes images only as iChannel0-3.
+EXPECTED_TARGET_REFUSALS = {
+    ("image_wrap.ptl", "shadertoy"): "Shadertoy binds images only as iChannel0 to iChannel3",
+}
+
+
+def refused(name, result, target=None):
     """True when the texture is an expected refusal and was refused as expected."""
-    want = EXPECTED_REFUSALS.get(name)
+    want = EXPECTED_REFUSALS.get(name) or EXPECTED_TARGET_REFUSALS.get((name, target))
     if want is None:
         return False
     if result.returncode != 1 or want not in result.stderr:
@@ -93,7 +99,7 @@ def validate(proctex, textures):
         for name in library(textures):
             for target in TARGETS:
                 result = glsl(proctex, os.path.join(textures, name), target)
-                if refused(name, result):
+                if refused(name, result, target):
                     continue
                 if result.returncode != 0:
                     failures.append(f"{name} [{target}]: proctex glsl failed: {result.stderr}")
@@ -143,10 +149,13 @@ def pixels(proctex, textures):
             bake = [proctex, "bake", path, "-o", cpu_path, "--size", f"{SIZE}x{SIZE}", "--spp", "1"]
             for s in sets:
                 bake += ["--set", s]
+            for image in IMAGES.get(name, []):
+                bake += ["--set", f"{image['name']}={image['file']}"]
             subprocess.run(bake, check=True, capture_output=True)
             gpu_path = os.path.join(tmp, name + ".f32")
             run = subprocess.run(["node", RUN_FRAGMENT, "--frag", frag, "--size", f"{SIZE}x{SIZE}",
-                                  "--uniforms", json.dumps(uniforms_for(meta, sets)), "--out", gpu_path],
+                                  "--uniforms", json.dumps(uniforms_for(meta, sets)),
+                                  "--textures", json.dumps(IMAGES.get(name, [])), "--out", gpu_path],
                                  capture_output=True, text=True)
             if run.returncode != 0:
                 failures.append(f"{name}: the browser could not run the shader:\n{run.stderr}")

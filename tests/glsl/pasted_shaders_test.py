@@ -54,13 +54,21 @@ def main():
                     "-o", os.path.join(tmp, name + ".npy")]
             if "mouse" in meta:
                 args += ["--mouse", meta["mouse"]]
+            textures = []  # "NAME=FILE[:WRAP] NAME=..." relative to the shader
+            for binding in meta.get("textures", "").split():
+                sampler, _, file = binding.partition("=")
+                file, _, wrap = file.partition(":")
+                file = os.path.normpath(os.path.join(PASTED, file))
+                args += ["--set", f"{sampler}={file}" + (f":{wrap}" if wrap else "")]
+                textures.append({"name": sampler, "file": file, "wrap": wrap or "repeat"})
             run = subprocess.run(args, capture_output=True, text=True)
             if run.returncode != 0:
                 failures.append(f"{name}: proctex bake failed:\n{run.stderr}")
                 continue
             mouse = [float(v) for v in meta["mouse"].split(",")] if "mouse" in meta else [0, 0]
             jobs.append({"name": name, "source": open(path).read(), "tool": meta["tool"], "width": WIDTH,
-                         "height": HEIGHT, "time": float(meta.get("time", "0")), "mouse": mouse})
+                         "height": HEIGHT, "time": float(meta.get("time", "0")), "mouse": mouse,
+                         "textures": textures})
         with open(os.path.join(tmp, "jobs.json"), "w") as f:
             json.dump(jobs, f)
         subprocess.run(["node", RUN_PASTED, os.path.join(tmp, "jobs.json"), tmp], check=True)
@@ -74,6 +82,9 @@ def main():
             cpu = np.load(os.path.join(tmp, name + ".npy")).reshape(HEIGHT, WIDTH, 4)
             eight_bit = lambda a: np.round(np.clip(np.nan_to_num(a[..., :3], nan=0.0), 0, 1) * 255)
             diff = np.abs(eight_bit(gpu) - eight_bit(cpu)).max(axis=2)
+            if os.environ.get("PASTED_KEEP"):
+                np.save(os.path.join(os.environ["PASTED_KEEP"], name + ".gpu.npy"), gpu)
+                np.save(os.path.join(os.environ["PASTED_KEEP"], name + ".cpu.npy"), cpu)
             within = float((diff <= 8).mean())
             colours = len(np.unique(eight_bit(cpu).reshape(-1, 3), axis=0))
             if colours < 3:

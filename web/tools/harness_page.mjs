@@ -83,6 +83,8 @@ function setUniform(program, name, values) {
 
 function floatTarget(width, height) {
   const texture = gl.createTexture();
+  // A unit of its own, so that it does not replace the image textures bound from unit 0 up.
+  gl.activeTexture(gl.TEXTURE15);
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
   const fb = gl.createFramebuffer();
@@ -103,12 +105,13 @@ function setAll(program, uniforms, time) {
   setUniform(program, 'time', [time || 0]);
 }
 
-window.renderFragment = ({ frag, width, height, region, time, uniforms }) => {
+window.renderFragment = async ({ frag, width, height, region, time, uniforms, textures }) => {
   let program;
   try { program = build(planeVertex, frag); } catch (e) { return { error: String(e.message || e) }; }
   canvas.width = width; canvas.height = height;
   gl.uniform4fv(gl.getUniformLocation(program, 'ptl_region'), region);
   setAll(program, uniforms, time);
+  try { await bindTextures(program, textures); } catch (e) { return { error: String(e.message || e) }; }
   const read = floatTarget(width, height);
   gl.viewport(0, 0, width, height);
   gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
@@ -129,12 +132,38 @@ precision highp float; precision highp int;
 uniform vec3 iResolution; uniform float iTime; uniform float iTimeDelta; uniform int iFrame;
 uniform float iFrameRate; uniform vec4 iMouse; uniform vec4 iDate; uniform float iSampleRate;
 uniform float iChannelTime[4]; uniform vec3 iChannelResolution[4];
+uniform sampler2D iChannel0; uniform sampler2D iChannel1; uniform sampler2D iChannel2; uniform sampler2D iChannel3;
 out vec4 shadertoy_out;
 \`;
 const shadertoyMain = \`
 void main() { vec4 c = vec4(0.0, 0.0, 0.0, 1.0); mainImage(c, gl_FragCoord.xy); shadertoy_out = c; }\`;
 
-window.renderPasted = ({ source, tool, width, height, time, mouse }) => {
+// Image textures as proctex reads them: sRGB-decoded (SRGB8_ALPHA8), the image's bottom row at
+// t = 0 (GL's convention), no colour management, mipmapped, LINEAR_MIPMAP_LINEAR, wrapped.
+// textures: [{name, url (a data URL of the file), wrap: repeat|clamp|mirror}].
+async function bindTextures(program, textures) {
+  const wraps = { repeat: gl.REPEAT, clamp: gl.CLAMP_TO_EDGE, mirror: gl.MIRRORED_REPEAT };
+  for (let unit = 0; unit < (textures || []).length; ++unit) {
+    const t = textures[unit];
+    const image = new Image();
+    await new Promise((done, fail) => { image.onload = done; image.onerror = () => fail(new Error('cannot decode ' + t.name)); image.src = t.url; });
+    const texture = gl.createTexture();
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.SRGB8_ALPHA8, gl.RGBA, gl.UNSIGNED_BYTE, image);
+    gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wraps[t.wrap || 'repeat']);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wraps[t.wrap || 'repeat']);
+    const loc = gl.getUniformLocation(program, t.name);
+    if (loc !== null) gl.uniform1i(loc, unit);
+  }
+}
+
+window.renderPasted = async ({ source, tool, width, height, time, mouse, textures }) => {
   const es3 = tool === 'shadertoy' || /^\\s*#\\s*version\\s+300\\s+es/m.test(source);
   const vertex = es3 ? '#version 300 es\\nin vec2 corner;\\nvoid main() { gl_Position = vec4(corner, 0.0, 1.0); }'
                      : 'attribute vec2 corner;\\nvoid main() { gl_Position = vec4(corner, 0.0, 1.0); }';
@@ -149,6 +178,7 @@ window.renderPasted = ({ source, tool, width, height, time, mouse }) => {
     iMouse: [mx, my, mx, my], iDate: date, iSampleRate: [44100], iChannelTime: [t, t, t, t],
     iChannelResolution: new Array(12).fill(0) };
   for (const [name, v] of Object.entries(values)) setUniform(program, name, v);
+  try { await bindTextures(program, textures); } catch (e) { return { error: String(e.message || e) }; }
   const read = floatTarget(width, height);
   gl.viewport(0, 0, width, height);
   gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);

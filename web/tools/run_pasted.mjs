@@ -1,7 +1,7 @@
 // Renders shaders as their own tools run them (harness_page.mjs renderPasted), all in one browser:
 //   node web/tools/run_pasted.mjs JOBS.json OUT_DIR
 // JOBS.json: [{"name", "source", "tool": "glslcanvas"|"shadertoy", "width", "height", "time",
-// "mouse": [x, y]}]. Writes OUT_DIR/NAME.f32: width*height RGBA float32, rows from the top; a
+// "mouse": [x, y], "textures": [{"name", "file", "wrap"}]}] (the image files are read here). Writes OUT_DIR/NAME.f32: width*height RGBA float32, rows from the top; a
 // shader the browser refuses writes NAME.error with the driver's log.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -16,6 +16,8 @@ try {
   const page = await browser.newPage();
   await page.setContent(harnessPage);
   for (const job of jobs) {
+    job.textures = (job.textures || []).map((t) => ({ name: t.name, wrap: t.wrap,
+      url: 'data:image/' + path.extname(t.file).slice(1).toLowerCase() + ';base64,' + fs.readFileSync(t.file).toString('base64') }));
     const result = await page.evaluate((j) => window.renderPasted(j), job);
     const target = path.join(outDir, job.name);
     if (result.error) {

@@ -167,6 +167,14 @@ std::string interface_text(const ir::Program& program, const InterfaceUse& use,
       text += "uniform " + param.type + " " + param.name + ";  // default " +
               parameter_value(program, param, bits) + "\n";
   }
+  for (const ir::TextureSlot& slot : program.textures) {
+    if (!shadertoy) {
+      text += "uniform sampler2D " + slot.name + ";\n";
+    } else if (!(slot.name.size() == 9 && slot.name.starts_with("iChannel") && slot.name[8] >= '0' && slot.name[8] <= '3')) {
+      throw GlslError(slot.loc, "Shadertoy binds images only as iChannel0 to iChannel3: name the sampler2D '" + slot.name +
+                                    "' one of them for --target shadertoy");
+    }
+  }
   if (!shadertoy) text += "out vec4 ptl_color;\n";
   return text;
 }
@@ -292,6 +300,7 @@ Shader emit(const ir::Program& program, const EmitOptions& options) {
   Shader shader;
   shader.varyings = use.varyings;
   shader.reads_time = use.time;
+  for (const ir::TextureSlot& slot : program.textures) shader.textures.push_back(slot.name);
   shader.reads_tile = use.tile;
   std::string& s = shader.source;
   // #version must come first, before any comment.

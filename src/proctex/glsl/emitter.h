@@ -61,6 +61,9 @@ struct Shader {
   std::vector<std::string> varyings;  // the varying inputs the shader declares: "P", "uv", ...
   bool reads_time = false;
   bool reads_tile = false;
+  // The image textures (`uniform sampler2D NAME;`) the caller binds: colour textures decoded
+  // from sRGB (SRGB8_ALPHA8) with mipmaps, as the CPU reads them (docs/glsl.md).
+  std::vector<std::string> textures;
 };
 
 // Throws GlslError for a program that cannot run on a GPU (a noise seed that is not a constant,

@@ -109,8 +109,7 @@ std::vector<std::string> InstructionWriter::statements(const ir::Instruction& in
   switch (in.op) {
     case ir::Op::Noise: return noise(in, library);
     case ir::Op::Spline: return spline(in, library);
-    case ir::Op::Texture:
-      throw GlslError(in.loc, "image textures (sampler2D) do not run on the GPU yet: bake or render the texture on the CPU");
+    case ir::Op::Texture: return texture(in);
     case ir::Op::LoopBegin: return {"ptl_ticks" + std::to_string(in.imm) + " = 0;"};
     case ir::Op::LoopTick: {
       // The VM fails once the counter passes the budget; a shader cannot fail, so the pixel
@@ -192,6 +191,43 @@ std::vector<std::string> InstructionWriter::noise(const ir::Instruction& in, Lib
   if (site.gradient)
     for (int a = 0; a < d; ++a)
       out.push_back("  " + r(in.dst[1 + a]) + " = g" + (d == 1 ? "" : std::string(".") + "xyzw"[a]) + ";");
+  out.push_back("}");
+  return out;
+}
+
+// GLSL ES 3.00's own functions, with the same operands (ir/program.h TextureMode); the GPU's
+// implicit level of detail comes from its derivatives of the coordinates, as the VM's from the
+// quad's. Locals are ptl_ names, which no texture's own names can be.
+std::vector<std::string> InstructionWriter::texture(const ir::Instruction& in) const {
+  const std::string sampler = program_.textures.at(ir::texture_slot(in.imm)).name;
+  auto s = [&](std::size_t i) { return r(in.src[i]); };
+  const std::string uv = "vec2(" + s(0) + ", " + s(1) + ")";
+  std::string call;
+  switch (ir::texture_mode(in.imm)) {
+    case ir::TextureMode::Implicit: call = "texture(" + sampler + ", " + uv + ")"; break;
+    case ir::TextureMode::Bias: call = "texture(" + sampler + ", " + uv + ", " + s(2) + ")"; break;
+    case ir::TextureMode::Lod: call = "textureLod(" + sampler + ", " + uv + ", " + s(2) + ")"; break;
+    case ir::TextureMode::Grad:
+      call = "textureGrad(" + sampler + ", " + uv + ", vec2(" + s(2) + ", " + s(3) + "), vec2(" + s(4) + ", " + s(5) + "))";
+      break;
+    case ir::TextureMode::Fetch: {
+      // GL leaves a fetch outside the image or its levels undefined; the VM reads 0 there, and
+      // so does this (a ternary evaluates only the side it picks).
+      const std::string p = "ivec2(" + s(0) + ", " + s(1) + ")", level = s(2);
+      return {"{",
+              "  ivec2 ptl_base = textureSize(" + sampler + ", 0);",
+              "  bool ptl_inside = " + level + " >= 0 && " + level + " <= int(floor(log2(float(max(ptl_base.x, ptl_base.y))))) && all(greaterThanEqual(" +
+                  p + ", ivec2(0))) && all(lessThan(" + p + ", textureSize(" + sampler + ", clamp(" + level + ", 0, 15))));",
+              "  vec4 ptl_texel = ptl_inside ? texelFetch(" + sampler + ", " + p + ", " + level + ") : vec4(0.0);",
+              "  " + r(in.dst[0]) + " = ptl_texel.x;", "  " + r(in.dst[1]) + " = ptl_texel.y;",
+              "  " + r(in.dst[2]) + " = ptl_texel.z;", "  " + r(in.dst[3]) + " = ptl_texel.w;", "}"};
+    }
+    case ir::TextureMode::Size:
+      return {"{", "  ivec2 ptl_size = textureSize(" + sampler + ", " + s(0) + ");", "  " + r(in.dst[0]) + " = ptl_size.x;",
+              "  " + r(in.dst[1]) + " = ptl_size.y;", "}"};
+  }
+  std::vector<std::string> out = {"{", "  vec4 ptl_texel = " + call + ";"};
+  for (std::size_t k = 0; k < 4; ++k) out.push_back("  " + r(in.dst[k]) + " = ptl_texel." + "xyzw"[k] + ";");
   out.push_back("}");
   return out;
 }

@@ -21,6 +21,7 @@ class InstructionWriter {
  private:
   std::vector<std::string> noise(const ir::Instruction& in, Library& library) const;
   std::vector<std::string> spline(const ir::Instruction& in, Library& library) const;
+  std::vector<std::string> texture(const ir::Instruction& in) const;
   std::string expression(const ir::Instruction& in, Library& library) const;
 
   const ir::Program& program_;

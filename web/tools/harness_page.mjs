@@ -105,13 +105,10 @@ function setAll(program, uniforms, time) {
   setUniform(program, 'time', [time || 0]);
 }
 
-window.renderFragment = async ({ frag, width, height, region, time, uniforms, textures }) => {
-  let program;
-  try { program = build(planeVertex, frag); } catch (e) { return { error: String(e.message || e) }; }
-  canvas.width = width; canvas.height = height;
-  gl.uniform4fv(gl.getUniformLocation(program, 'ptl_region'), region);
-  setAll(program, uniforms, time);
-  try { await bindTextures(program, textures); } catch (e) { return { error: String(e.message || e) }; }
+// Binds the images, draws the full-screen quad into a float target and reads it back in image
+// order (GL's rows run from the bottom; images from the top); deletes the program.
+async function drawImage(program, textures, width, height) {
+  try { await bindTextures(program, textures); } catch (e) { gl.deleteProgram(program); return { error: String(e.message || e) }; }
   const read = floatTarget(width, height);
   gl.viewport(0, 0, width, height);
   gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
@@ -119,11 +116,19 @@ window.renderFragment = async ({ frag, width, height, region, time, uniforms, te
   gl.deleteProgram(program);
   const err = gl.getError();
   if (err) return { error: 'WebGL error ' + err };
-  // GL's rows run from the bottom; images from the top.
   const rows = new Float32Array(width * height * 4);
   for (let y = 0; y < height; ++y)
     rows.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
   return { pixels: Array.from(rows) };
+}
+
+window.renderFragment = async ({ frag, width, height, region, time, uniforms, textures }) => {
+  let program;
+  try { program = build(planeVertex, frag); } catch (e) { return { error: String(e.message || e) }; }
+  canvas.width = width; canvas.height = height;
+  gl.uniform4fv(gl.getUniformLocation(program, 'ptl_region'), region);
+  setAll(program, uniforms, time);
+  return drawImage(program, textures, width, height);
 };
 
 // Shadertoy's own wrapping of mainImage (its "Shader Inputs" and main).
@@ -178,16 +183,7 @@ window.renderPasted = async ({ source, tool, width, height, time, mouse, texture
     iMouse: [mx, my, mx, my], iDate: date, iSampleRate: [44100], iChannelTime: [t, t, t, t],
     iChannelResolution: new Array(12).fill(0) };
   for (const [name, v] of Object.entries(values)) setUniform(program, name, v);
-  try { await bindTextures(program, textures); } catch (e) { return { error: String(e.message || e) }; }
-  const read = floatTarget(width, height);
-  gl.viewport(0, 0, width, height);
-  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
-  const pixels = read();
-  gl.deleteProgram(program);
-  const rows = new Float32Array(width * height * 4);
-  for (let y = 0; y < height; ++y)
-    rows.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
-  return { pixels: Array.from(rows) };
+  return drawImage(program, textures, width, height);
 };
 
 window.runJob = ({ frag, points, uniforms, time }) => {

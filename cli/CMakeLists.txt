@@ -11,6 +11,7 @@ add_executable(proctex
   serve/editor_server.cpp
   info_command.cpp
   ir_command.cpp
+  maketx_command.cpp
   noise_command.cpp
   noise_options.cpp
   point_file.cpp

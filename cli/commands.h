@@ -22,6 +22,7 @@ std::filesystem::path web_directory();
 std::string version_text();
 void add_info_command(CLI::App& app);
 void add_ir_command(CLI::App& app);
+void add_maketx_command(CLI::App& app);
 void add_rd_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_surface_command(CLI::App& app);

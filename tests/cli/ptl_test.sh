@@ -209,5 +209,20 @@ grep -q "^uniform sampler2D image;" "$dir/sampled.frag" && grep -q "texture(imag
   && grep -q "textureLod(image, vec2(" "$dir/sampled.frag" || fail "the GLSL does not sample the image: $(cat "$dir/sampled.frag")"
 expect_failure 1 "Shadertoy binds images only as iChannel0 to iChannel3" glsl "$dir/sampled.ptl" --target shadertoy
 
+# Tiled textures: maketx's texture bakes exactly as its source read whole, whatever the tile
+# cache's capacity; its errors name what is wrong, and a failed conversion leaves no file.
+"$proctex" bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/checker.png" --set Lod=0.6 -o "$dir/whole.npy" 2>/dev/null
+"$proctex" maketx "$dir/checker.png" -o "$dir/checker_tx.exr" --tile 16 >"$dir/maketx.txt" 2>&1 || fail "maketx: $(cat "$dir/maketx.txt")"
+grep -q "checker_tx.exr: 64x64, 7 levels, 16x16 tiles" "$dir/maketx.txt" || fail "maketx's summary: $(cat "$dir/maketx.txt")"
+PROCTEX_TEXTURE_CACHE_MB=0.01 "$proctex" bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/checker_tx.exr" --set Lod=0.6 -o "$dir/tiled.npy" 2>/dev/null \
+  || fail "bake with a tiled texture"
+cmp -s "$dir/whole.npy" "$dir/tiled.npy" || fail "the tiled texture bakes differently from its source"
+PROCTEX_TEXTURE_CACHE_MB=lots expect_error 2 "PROCTEX_TEXTURE_CACHE_MB: expected a positive number of MiB, got 'lots'" \
+  bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/checker_tx.exr" -o "$dir/out/x.png"
+expect_error 2 "out.png: a tiled texture is an .exr file" maketx "$dir/checker.png" -o "$dir/out.png"
+expect_error 2 "missing.png: no such file" maketx "$dir/missing.png" -o "$dir/out/m.exr"
+expect_error 2 "--tile: expected 8 to 1024 texels, got 4" maketx "$dir/checker.png" -o "$dir/out/t.exr" --tile 4
+[ ! -e "$dir/out/t.exr" ] && [ ! -e "$dir/out/m.exr" ] || fail "a failed maketx left a file"
+
 [ "$failures" -eq 0 ] && echo "ptl cli: all passed"
 exit $((failures > 0))

@@ -1,6 +1,8 @@
 add_library(proctex_image
   color.cpp
   image_io.cpp
+  image_rows.cpp
+  tiled_exr.cpp
   plot.cpp
   spectrum.cpp
   spectrum_figure.cpp

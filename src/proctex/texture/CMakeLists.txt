@@ -5,6 +5,9 @@ add_library(proctex_texture
   conventions.cpp
   evaluator.cpp
   image_texture.cpp
+  tile_cache.cpp
+  tiled_texture.cpp
+  tiled_texture_writer.cpp
   parameters.cpp
   points.cpp
   texture.cpp
@@ -18,5 +21,6 @@ if(PROCTEX_BUILD_TESTS)
   proctex_add_test(NAME texture_test
     SOURCES atlas_test.cpp
       fields_test.cpp
+      tiled_texture_test.cpp
     LIBS proctex::texture)
 endif()

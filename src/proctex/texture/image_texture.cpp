@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "proctex/base/error.h"
-#include "proctex/base/srgb.h"
 #include "proctex/image/image_io.h"
+#include "proctex/image/tiled_exr.h"
+#include "proctex/texture/detail/texel_decode.h"
+#include "proctex/texture/tiled_texture.h"
 
 namespace proctex::texture {
 
@@ -26,23 +28,27 @@ std::shared_ptr<const vm::TextureImage> make_image_texture(const image::Image& i
   const std::size_t pixels = image.pixel_count();
   const int c = image.channels;
   std::vector<float> rgba(pixels * 4);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    const float* p = &image.pixels[i * static_cast<std::size_t>(c)];
-    float out[4] = {p[0], p[0], p[0], 1.0f};
-    if (c >= 3) out[1] = p[1], out[2] = p[2];
-    if (c == 2) out[3] = p[1];
-    if (c >= 4) out[3] = p[3];
-    for (int k = 0; k < 4; ++k) {
-      if (!std::isfinite(out[k])) throw UserError(what + ": the image has non-finite values");
-      // Colour is decoded from sRGB; alpha is linear in every format.
-      rgba[i * 4 + static_cast<std::size_t>(k)] = srgb && k < 3 ? decode_srgb(out[k]) : out[k];
-    }
-  }
+  for (std::size_t i = 0; i < pixels; ++i)
+    if (!detail::decode_texel(&image.pixels[i * static_cast<std::size_t>(c)], c, srgb, &rgba[i * 4]))
+      throw UserError(what + ": the image has non-finite values");
   return vm::make_texture(image.width, image.height, rgba, wrap);
 }
 
+bool is_srgb_image(const std::filesystem::path& path) { return !is_linear_format(path); }
+
 std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem::path& path, vm::TextureWrap wrap) {
-  return make_image_texture(image::read_image(path), wrap, !is_linear_format(path), path.string());
+  if (image::is_mipmapped_exr(path)) return open_tiled_texture(path, wrap);
+  image::Image image;
+  try {
+    image = image::read_image(path);
+  } catch (const UserError& e) {
+    // Images over what is read whole are what tiled textures are for.
+    const std::string message = e.what();
+    if (message.find("too large") == std::string::npos) throw;
+    throw UserError(message + "; make it a tiled texture, read a tile at a time: proctex maketx " + path.string() +
+                    " -o TILED.exr");
+  }
+  return make_image_texture(image, wrap, is_srgb_image(path), path.string());
 }
 
 std::shared_ptr<const vm::TextureImage> load_image_texture(const std::string& binding) {

@@ -13,8 +13,12 @@ namespace proctex::texture {
 // `path`'s image as a texture. PNG, JPEG and TIFF hold sRGB-encoded colour, which is decoded to
 // linear (alpha stays as stored); EXR and NPY hold linear values, kept as they are. Grey becomes
 // (g, g, g, 1), grey and alpha (g, g, g, a), RGB (r, g, b, 1). UserError starting with the path
-// for a file that cannot be read or has non-finite values.
+// for a file that cannot be read or has non-finite values. A tiled, mipmapped EXR
+// (tiled_texture.h) is read a tile at a time, when look-ups need them.
 std::shared_ptr<const vm::TextureImage> load_image_texture(const std::filesystem::path& path, vm::TextureWrap wrap);
+
+// Whether proctex reads `path`'s colour as sRGB-encoded (all but EXR and NPY).
+bool is_srgb_image(const std::filesystem::path& path);
 
 // An image in memory as a texture, its colour decoded from sRGB when `srgb`; UserError starting
 // with `what` for non-finite values.

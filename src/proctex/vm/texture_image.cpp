@@ -27,6 +27,35 @@ const float* texel(const TextureLevel& level, int x, int y) {
   return &level.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x)) * 4];
 }
 
+// The texels of one level, held or tiled. The pointer read() returns is good until the next
+// read(): a look-up's texels mostly share a tile, which is then fetched once.
+class LevelTexels {
+ public:
+  LevelTexels(const TextureImage& texture, int level)
+      : level_(texture.levels[static_cast<std::size_t>(level)]), tiles_(texture.tiles.get()), index_(level) {}
+  const TextureLevel& level() const { return level_; }
+
+  const float* read(int x, int y) {
+    if (!tiles_ || !level_.rgba.empty()) return texel(level_, x, y);
+    const int row = level_.height - 1 - y;  // GL's rows go up, the tiles' down
+    const int tw = tiles_->tile_width(), th = tiles_->tile_height();
+    const int tx = x / tw, ty = row / th;
+    if (!held_ || tx != held_x_ || ty != held_y_) {
+      held_ = tiles_->tile(index_, tx, ty);
+      held_x_ = tx;
+      held_y_ = ty;
+    }
+    return &held_[(static_cast<std::size_t>(row - ty * th) * static_cast<std::size_t>(tw) + static_cast<std::size_t>(x - tx * tw)) * 4];
+  }
+
+ private:
+  const TextureLevel& level_;
+  const TexelTiles* tiles_;
+  int index_;
+  TexelTiles::Tile held_;
+  int held_x_ = -1, held_y_ = -1;
+};
+
 TextureLevel half_of(const TextureLevel& fine) {
   TextureLevel coarse;
   coarse.width = std::max(1, fine.width / 2);
@@ -75,8 +104,26 @@ std::shared_ptr<const TextureImage> make_texture(int width, int height, const st
   return texture;
 }
 
+std::shared_ptr<const TextureImage> make_tiled_texture(int width, int height, std::shared_ptr<const TexelTiles> tiles,
+                                                       TextureWrap wrap) {
+  auto texture = std::make_shared<TextureImage>();
+  texture->wrap = wrap;
+  texture->tiles = std::move(tiles);
+  TextureLevel level;
+  level.width = width;
+  level.height = height;
+  texture->levels.push_back(level);
+  while (level.width > 1 || level.height > 1) {
+    level.width = std::max(1, level.width / 2);
+    level.height = std::max(1, level.height / 2);
+    texture->levels.push_back(level);
+  }
+  return texture;
+}
+
 std::array<float, 4> sample_level(const TextureImage& texture, int level_index, float u, float v) {
-  const TextureLevel& level = texture.levels[static_cast<std::size_t>(std::clamp(level_index, 0, static_cast<int>(texture.levels.size()) - 1))];
+  LevelTexels texels(texture, std::clamp(level_index, 0, static_cast<int>(texture.levels.size()) - 1));
+  const TextureLevel& level = texels.level();
   // GL: texel centres at (i + 0.5) / size; the four texels around (u, v) and their weights.
   const float x = u * static_cast<float>(level.width) - 0.5f, y = v * static_cast<float>(level.height) - 0.5f;
   if (!std::isfinite(x) || !std::isfinite(y)) return {0.0f, 0.0f, 0.0f, 0.0f};
@@ -91,7 +138,7 @@ std::array<float, 4> sample_level(const TextureImage& texture, int level_index, 
   const float wx[2] = {1.0f - ax, ax}, wy[2] = {1.0f - ay, ay};
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i) {
-      const float* t = texel(level, xs[i], ys[j]);
+      const float* t = texels.read(xs[i], ys[j]);
       const float w = wx[i] * wy[j];
       for (int k = 0; k < 4; ++k) out[static_cast<std::size_t>(k)] += w * t[k];
     }
@@ -119,9 +166,10 @@ std::array<float, 4> sample(const TextureImage& texture, float u, float v, float
 
 std::array<float, 4> fetch(const TextureImage& texture, int x, int y, int level_index) {
   if (level_index < 0 || level_index >= static_cast<int>(texture.levels.size())) return {0.0f, 0.0f, 0.0f, 0.0f};
-  const TextureLevel& level = texture.levels[static_cast<std::size_t>(level_index)];
+  LevelTexels texels(texture, level_index);
+  const TextureLevel& level = texels.level();
   if (x < 0 || y < 0 || x >= level.width || y >= level.height) return {0.0f, 0.0f, 0.0f, 0.0f};
-  const float* t = texel(level, x, y);
+  const float* t = texels.read(x, y);
   return {t[0], t[1], t[2], t[3]};
 }
 

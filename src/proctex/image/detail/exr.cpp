@@ -30,8 +30,9 @@ std::string channel_name(int c, int channels) {
   return c < 4 ? kNames[c] : "channel" + std::to_string(c);
 }
 
-// Where a channel goes when read: R G B A (or Y A), then channelN by N, then the rest by name. EXR files list channels alphabetically, which would put alpha first.
-std::pair<int, std::string> read_order(const std::string& name) {
+}  // namespace
+
+std::pair<int, std::string> exr_read_order(const std::string& name) {
   // Y shares R's place, so that a grey file with alpha reads Y, A.
   static const char* kFirst[] = {"R", "G", "B", "A"};
   for (int i = 0; i < 4; ++i)
@@ -43,11 +44,12 @@ std::pair<int, std::string> read_order(const std::string& name) {
   return {std::numeric_limits<int>::max(), name};
 }
 
-// OpenEXR's messages can run over several lines; errors are reported on one.
-std::string one_line(std::string message) {
+std::string openexr_message(std::string message) {
   std::replace(message.begin(), message.end(), '\n', ' ');
   return message.empty() ? std::string("unknown OpenEXR error") : message;
 }
+
+namespace {
 
 Imf::Compression openexr_compression(ExrCompression c) {
   switch (c) {
@@ -89,7 +91,7 @@ void write_exr(const Image& image, const fs::path& path, const fs::path& shown_p
     file.setFrameBuffer(frame);
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    throw UserError(shown_path.string() + ": cannot write EXR: " + one_line(e.what()));
+    throw UserError(shown_path.string() + ": cannot write EXR: " + openexr_message(e.what()));
   }
 }
 
@@ -103,7 +105,7 @@ Image read_exr(const fs::path& path) {
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
       names.emplace_back(it.name());
     std::sort(names.begin(), names.end(),
-              [](const std::string& a, const std::string& b) { return read_order(a) < read_order(b); });
+              [](const std::string& a, const std::string& b) { return exr_read_order(a) < exr_read_order(b); });
     if (width <= 0 || height <= 0 || names.empty())
       throw UserError(path.string() + ": image is empty");
     if (!readable_size(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), names.size()))
@@ -127,7 +129,72 @@ Image read_exr(const fs::path& path) {
   } catch (const UserError&) {
     throw;
   } catch (const std::exception& e) {
-    throw UserError(path.string() + ": cannot read image: " + one_line(e.what()));
+    throw UserError(path.string() + ": cannot read image: " + openexr_message(e.what()));
+  }
+}
+
+}  // namespace proctex::image::detail
+
+namespace proctex::image::detail {
+
+namespace {
+
+// An EXR read a band of scanlines at a time (tiled files too: OpenEXR reads their level 0 by
+// scanlines), channels in read_exr's order.
+class ExrRows final : public RowReader {
+ public:
+  explicit ExrRows(const fs::path& path) : path_(path), file_(path.c_str()) {
+    window_ = file_.header().dataWindow();
+    for (auto it = file_.header().channels().begin(); it != file_.header().channels().end(); ++it) names_.emplace_back(it.name());
+    std::sort(names_.begin(), names_.end(),
+              [](const std::string& a, const std::string& b) { return exr_read_order(a) < exr_read_order(b); });
+    const long long width = static_cast<long long>(window_.max.x) - window_.min.x + 1;
+    const long long height = static_cast<long long>(window_.max.y) - window_.min.y + 1;
+    if (width <= 0 || height <= 0 || names_.empty()) throw UserError(path.string() + ": image is empty");
+    if (width > kMaxStreamedSide || height > kMaxStreamedSide || names_.size() > 64)
+      throw UserError(path.string() + ": cannot read image: it is too large (" + std::to_string(width) + "x" +
+                      std::to_string(height) + ")");
+    width_ = static_cast<int>(width);
+    height_ = static_cast<int>(height);
+    channels_ = static_cast<int>(names_.size());
+  }
+
+  void read(int count, float* out) override {
+    try {
+      const std::size_t x_stride = sizeof(float) * names_.size();
+      const std::size_t y_stride = x_stride * static_cast<std::size_t>(width_);
+      const int y0 = window_.min.y + next_;
+      // Absolute pixel (min.x, y0) lands at out.
+      const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(window_.min.x) * static_cast<std::ptrdiff_t>(x_stride) +
+                                    static_cast<std::ptrdiff_t>(y0) * static_cast<std::ptrdiff_t>(y_stride);
+      Imf::FrameBuffer frame;
+      for (std::size_t c = 0; c < names_.size(); ++c)
+        frame.insert(names_[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(out + c) - origin, x_stride, y_stride));
+      file_.setFrameBuffer(frame);
+      file_.readPixels(y0, y0 + count - 1);
+      next_ += count;
+    } catch (const std::exception& e) {
+      throw UserError(path_.string() + ": cannot read image: " + openexr_message(e.what()));
+    }
+  }
+
+ private:
+  fs::path path_;
+  Imf::InputFile file_;
+  Imath::Box2i window_;
+  std::vector<std::string> names_;
+  int next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<RowReader> open_exr_rows(const fs::path& path) {
+  try {
+    return std::make_unique<ExrRows>(path);
+  } catch (const UserError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw UserError(path.string() + ": cannot read image: " + openexr_message(e.what()));
   }
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // OpenEXR through the OpenEXR library directly (see png.h for why not OpenImageIO).
 #include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
 
 #include "proctex/image/image.h"
 #include "proctex/image/image_io.h"
+#include "proctex/image/image_rows.h"
 
 namespace proctex::image::detail {
 
@@ -17,5 +21,15 @@ void write_exr(const Image& image, const std::filesystem::path& path, const std:
 // Reads the data window of the first part, every channel converted to float: R, G, B, A first
 // (or Y, A), then the others by name (channelN by N). Half and integer channels are converted.
 Image read_exr(const std::filesystem::path& path);
+
+// The EXR's rows as read_exr gives them, read a band at a time.
+std::unique_ptr<RowReader> open_exr_rows(const std::filesystem::path& path);
+
+// Where a channel goes when read: R G B A (or Y A), then channelN by N, then the rest by name
+// (sort by this). EXR files list channels alphabetically, which would put alpha first.
+std::pair<int, std::string> exr_read_order(const std::string& name);
+
+// OpenEXR's message on one line (they can run over several; errors are reported on one).
+std::string openexr_message(std::string message);
 
 }  // namespace proctex::image::detail

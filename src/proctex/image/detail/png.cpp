@@ -2,6 +2,8 @@
 
 #include <png.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -138,6 +140,105 @@ Image read_png(const fs::path& path) {
       image.pixels[i] = static_cast<float>(decoded.samples[i]) / 255.0f;
   }
   return image;
+}
+
+}  // namespace proctex::image::detail
+
+namespace proctex::image::detail {
+
+namespace {
+
+// A PNG read row by row: libpng's state lives here, and every call into libpng is made under
+// its own setjmp in a function that owns nothing the jump would skip.
+class PngRows final : public RowReader {
+ public:
+  PngRows(const fs::path& path, std::FILE* file) : path_(path), file_(file) {}
+  ~PngRows() override {
+    if (png_) png_destroy_read_struct(&png_, &info_, nullptr);
+    if (file_) std::fclose(file_);
+  }
+  PngRows(const PngRows&) = delete;
+  PngRows& operator=(const PngRows&) = delete;
+
+  // False (with error_ set) when the header is bad; `interlaced` when rows cannot be streamed.
+  bool start(bool& interlaced) {
+    png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error_, on_error, on_warning);
+    if (!png_) return false;
+    info_ = png_create_info_struct(png_);
+    if (!info_) return false;
+    if (setjmp(png_jmpbuf(png_))) return false;
+    png_init_io(png_, file_);
+    png_read_info(png_, info_);
+    interlaced = png_get_interlace_type(png_, info_) != PNG_INTERLACE_NONE;
+    const int color = png_get_color_type(png_, info_);
+    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png_);
+    if (color == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png_, info_) < 8) png_set_expand_gray_1_2_4_to_8(png_);
+    if (png_get_valid(png_, info_, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png_);
+    if (png_get_bit_depth(png_, info_) == 16) png_set_swap(png_);
+    png_read_update_info(png_, info_);
+    width_ = static_cast<int>(std::min<png_uint_32>(png_get_image_width(png_, info_), 1u << 30));
+    height_ = static_cast<int>(std::min<png_uint_32>(png_get_image_height(png_, info_), 1u << 30));
+    channels_ = png_get_channels(png_, info_);
+    depth_ = png_get_bit_depth(png_, info_);
+    row_.resize(png_get_rowbytes(png_, info_));
+    return true;
+  }
+
+  void read(int count, float* out) override {
+    for (int r = 0; r < count; ++r) {
+      if (!read_row()) {
+        if (std::strcmp(error_.message, "Read Error") == 0) throw fail("the file ends early (cut short?)");
+        throw fail(error_.message);
+      }
+      const std::size_t samples = static_cast<std::size_t>(width_) * static_cast<std::size_t>(channels_);
+      float* row = out + static_cast<std::size_t>(r) * samples;
+      for (std::size_t i = 0; i < samples; ++i) {
+        if (depth_ == 16) {
+          std::uint16_t v;
+          std::memcpy(&v, row_.data() + 2 * i, sizeof v);
+          row[i] = static_cast<float>(v) / 65535.0f;
+        } else {
+          row[i] = static_cast<float>(row_[i]) / 255.0f;
+        }
+      }
+    }
+  }
+
+  UserError fail(const std::string& what) const { return UserError(path_.string() + ": cannot read image: " + what); }
+  const char* message() const { return error_.message; }
+
+ private:
+  bool read_row() {
+    if (setjmp(png_jmpbuf(png_))) return false;
+    png_read_row(png_, row_.data(), nullptr);
+    return true;
+  }
+
+  fs::path path_;
+  std::FILE* file_;
+  png_structp png_ = nullptr;
+  png_infop info_ = nullptr;
+  PngError error_;
+  int depth_ = 8;
+  std::vector<png_byte> row_;
+};
+
+}  // namespace
+
+std::unique_ptr<RowReader> open_png_rows(const fs::path& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw UserError(path.string() + ": cannot read image: " + std::strerror(errno));
+  auto rows = std::make_unique<PngRows>(path, file);
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, sizeof signature, file) != sizeof signature || png_sig_cmp(signature, 0, sizeof signature) != 0)
+    throw rows->fail("not a PNG file (its first bytes are not the PNG signature)");
+  std::rewind(file);
+  bool interlaced = false;
+  if (!rows->start(interlaced)) throw rows->fail(rows->message());
+  if (interlaced) return nullptr;
+  if (rows->width() > kMaxStreamedSide || rows->height() > kMaxStreamedSide)
+    throw rows->fail("the image is " + std::to_string(rows->width()) + "x" + std::to_string(rows->height()) + ", too large to read");
+  return rows;
 }
 
 }  // namespace proctex::image::detail

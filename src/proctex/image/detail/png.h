@@ -4,9 +4,11 @@
 // the program, more than rendering a 1024x1024 image; PNG and EXR are the formats proctex writes.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "proctex/image/image.h"
+#include "proctex/image/image_rows.h"
 
 namespace proctex::image::detail {
 
@@ -19,5 +21,9 @@ void write_png(const std::vector<std::uint8_t>& samples, int width, int height, 
 // Reads any PNG: palettes and grey levels under 8 bits are expanded, a transparency chunk becomes
 // an alpha channel, and 8- and 16-bit samples are scaled to [0, 1] as stored (no gamma applied).
 Image read_png(const std::filesystem::path& path);
+
+// The PNG's rows as read_png gives them, read a few at a time; nothing for an interlaced PNG,
+// whose rows are only known once every pass is read.
+std::unique_ptr<RowReader> open_png_rows(const std::filesystem::path& path);
 
 }  // namespace proctex::image::detail

@@ -11,6 +11,8 @@ namespace proctex::image::detail {
 
 inline constexpr std::uint64_t kMaxReadSamples = std::uint64_t{1} << 28;
 inline constexpr std::uint64_t kMaxReadSide = std::uint64_t{1} << 16;
+// The largest side read a band of rows at a time (image_rows.h), for conversion to tiles.
+inline constexpr int kMaxStreamedSide = 1 << 18;
 
 // Whether the sides are within kMaxReadSide and width x height x channels within kMaxReadSamples.
 inline bool readable_size(std::uint64_t width, std::uint64_t height, std::uint64_t channels) {

@@ -5,6 +5,7 @@
 #include <ImfHeader.h>
 #include <ImfStandardAttributes.h>
 #include <ImfTiledInputFile.h>
+#include <ImfThreading.h>
 #include <ImfTiledOutputFile.h>
 
 #include <exception>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "proctex/base/error.h"
+#include "proctex/base/parallel.h"
 #include "proctex/image/detail/exr.h"
 #include "proctex/image/detail/read_limits.h"
 
@@ -138,7 +140,12 @@ TiledExrWriter::TiledExrWriter(const fs::path& path, const fs::path& shown_path,
     header.setTileDescription(Imf::TileDescription(static_cast<unsigned>(tile_size), static_cast<unsigned>(tile_size),
                                                    Imf::MIPMAP_LEVELS, Imf::ROUND_DOWN));
     for (const char* name : {"R", "G", "B", "A"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-    file_->exr = std::make_unique<Imf::TiledOutputFile>(path.c_str(), header);
+    // A tile row's tiles are compressed on OpenEXR's thread pool, one thread per core.
+    static const int threads = [] {
+      Imf::setGlobalThreadCount(hardware_threads());
+      return hardware_threads();
+    }();
+    file_->exr = std::make_unique<Imf::TiledOutputFile>(path.c_str(), header, threads);
   } catch (const std::exception& e) {
     throw UserError(shown_path.string() + ": cannot write EXR: " + detail::openexr_message(e.what()));
   }
@@ -162,6 +169,22 @@ void TiledExrWriter::write_tile(int level, int tx, int ty, const float* rgba) {
       frame.insert(kNames[c], Imf::Slice(Imf::FLOAT, slice_base(data, c, box, layout_.tile_width), xs, ys));
     file_->exr->setFrameBuffer(frame);
     file_->exr->writeTile(tx, ty, level);
+  } catch (const std::exception& e) {
+    throw UserError(file_->shown_path.string() + ": cannot write EXR: " + detail::openexr_message(e.what()));
+  }
+}
+
+void TiledExrWriter::write_tile_row(int level, int ty, const float* rows) {
+  const int width = layout_.level_width(level);
+  const std::size_t xs = 4 * sizeof(float), ys = xs * static_cast<std::size_t>(width);
+  try {
+    const Imath::Box2i box = file_->exr->dataWindowForTile(0, ty, level);
+    Imf::FrameBuffer frame;
+    static const char* kNames[] = {"R", "G", "B", "A"};
+    float* data = const_cast<float*>(rows);  // only read, as in write_tile
+    for (int c = 0; c < 4; ++c) frame.insert(kNames[c], Imf::Slice(Imf::FLOAT, slice_base(data, c, box, width), xs, ys));
+    file_->exr->setFrameBuffer(frame);
+    file_->exr->writeTiles(0, layout_.tiles_x(level) - 1, ty, ty, level);
   } catch (const std::exception& e) {
     throw UserError(file_->shown_path.string() + ": cannot write EXR: " + detail::openexr_message(e.what()));
   }

@@ -61,6 +61,10 @@ class TiledExrWriter {
   // complete once every tile of every level is written.
   void write_tile(int level, int tx, int ty, const float* rgba);
 
+  // Tile row `ty` of `level` at once, from `rows` rows of the level's width RGBA texels (row 0
+  // the tile row's top): OpenEXR compresses the tiles on all cores.
+  void write_tile_row(int level, int ty, const float* rows);
+
  private:
   struct File;
   std::unique_ptr<File> file_;

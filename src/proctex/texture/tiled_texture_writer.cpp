@@ -37,7 +37,7 @@ class LevelWriter {
     const int row = rows_++;
     const std::size_t row_floats = static_cast<std::size_t>(width_) * 4;
     std::copy_n(rgba, row_floats, strip_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(row % tile_) * row_floats));
-    if (row % tile_ == tile_ - 1 || row == height_ - 1) write_strip(row / tile_, row % tile_ + 1);
+    if (row % tile_ == tile_ - 1 || row == height_ - 1) write_strip(row / tile_);
     if (!next_) return;
     // GL's row y (from the bottom) falls in coarse row min(y / 2, last): an odd height's top row
     // joins the two below it, as vm::make_texture folds it.
@@ -50,17 +50,7 @@ class LevelWriter {
   }
 
  private:
-  void write_strip(int ty, int rows) {
-    std::vector<float> tile(static_cast<std::size_t>(tile_) * static_cast<std::size_t>(tile_) * 4);
-    for (int tx = 0; tx * tile_ < width_; ++tx) {
-      std::fill(tile.begin(), tile.end(), 0.0f);
-      const int columns = std::min(tile_, width_ - tx * tile_);
-      for (int r = 0; r < rows; ++r)
-        std::copy_n(&strip_[(static_cast<std::size_t>(r) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(tx * tile_)) * 4],
-                    static_cast<std::size_t>(columns) * 4, &tile[static_cast<std::size_t>(r) * static_cast<std::size_t>(tile_) * 4]);
-      out_.write_tile(level_, tx, ty, tile.data());
-    }
-  }
+  void write_strip(int ty) { out_.write_tile_row(level_, ty, strip_.data()); }
 
   // The coarse row of the rows gathered, each coarse texel the mean of the fine texels that fall
   // in it, added up as make_texture adds them: rows from the bottom up, texels left to right.

@@ -9,6 +9,7 @@ add_executable(proctex
   serve/confined_path.cpp
   serve/cpu_jobs.cpp
   serve/editor_server.cpp
+  serve/library_files.cpp
   info_command.cpp
   ir_command.cpp
   maketx_command.cpp

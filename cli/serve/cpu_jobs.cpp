@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/serve/confined_path.h"
 #include "proctex/base/child_process.h"
 
 namespace proctex::cli::serve {
@@ -66,6 +67,29 @@ std::vector<std::string> settings(const nlohmann::json& request) {
   return out;
 }
 
+// --set SAMPLER=IMAGE:WRAP for each image the request binds, each confined to the root.
+std::vector<std::string> image_settings(const nlohmann::json& request, const fs::path& root) {
+  std::vector<std::string> out;
+  if (!request.contains("textures")) return out;
+  const nlohmann::json& textures = request["textures"];
+  if (!textures.is_object() || textures.size() > 16) throw BadRequest("'textures' must be an object of at most 16 images");
+  for (const auto& [name, binding] : textures.items()) {
+    if (!identifier(name)) throw BadRequest("'" + name.substr(0, 64) + "' is not a sampler name");
+    if (!binding.is_object() || !binding.contains("path") || !binding["path"].is_string())
+      throw BadRequest("sampler '" + name + "': expected {\"path\": IMAGE, \"wrap\": ...}");
+    const std::string wrap = binding.value("wrap", std::string("repeat"));
+    if (wrap != "repeat" && wrap != "clamp" && wrap != "mirror")
+      throw BadRequest("sampler '" + name + "': 'wrap' must be repeat, clamp or mirror");
+    std::string why;
+    const std::string relative = binding["path"];
+    const auto path = confine(root, relative, why);
+    if (!path) throw BadRequest("sampler '" + name + "': " + relative.substr(0, 200) + ": " + why);
+    out.push_back("--set");
+    out.push_back(name + "=" + path->string() + ":" + wrap);  // the wrap last: a path may hold ':'
+  }
+  return out;
+}
+
 std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -74,7 +98,7 @@ std::string read_file(const fs::path& path) {
 }  // namespace
 
 JobResult run_cpu_job(const std::string& command, const nlohmann::json& request, const fs::path& executable,
-                      const fs::path& work_dir, const JobLimits& limits) {
+                      const fs::path& work_dir, const fs::path& root, const JobLimits& limits) {
   JobResult result;
   static std::atomic<std::uint64_t> counter{0};
   const fs::path dir = work_dir / ("job" + std::to_string(counter++));
@@ -103,6 +127,7 @@ JobResult run_cpu_job(const std::string& command, const nlohmann::json& request,
     argv.insert(argv.end(), {"--size", std::to_string(width) + "x" + std::to_string(height), "--spp",
                              std::to_string(spp), "--time", time, "--threads", "2", "-o", image.string()});
     for (std::string& s : settings(request)) argv.push_back(std::move(s));
+    for (std::string& s : image_settings(request, root)) argv.push_back(std::move(s));
     const ChildOutcome outcome = run_program(argv, {}, limits.cpu_seconds, limits.address_space);
     if (outcome.exited && outcome.exit_status == 0) {
       result.ok = true;
@@ -113,6 +138,9 @@ JobResult run_cpu_job(const std::string& command, const nlohmann::json& request,
       // The child names its temporary copy; the user knows it as the texture.
       for (std::size_t at; (at = result.error.find(texture.string())) != std::string::npos;)
         result.error.replace(at, texture.string().size(), "texture");
+      // Images are known by their place under the root.
+      const std::string prefix = root.string() + "/";
+      for (std::size_t at; (at = result.error.find(prefix)) != std::string::npos;) result.error.erase(at, prefix.size());
       if (result.error.rfind("proctex: error: ", 0) == 0) result.error.erase(0, 16);
       while (!result.error.empty() && result.error.back() == '\n') result.error.pop_back();
     }

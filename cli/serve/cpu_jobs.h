@@ -25,10 +25,11 @@ struct JobResult {
 };
 
 // `request`: {"source", "uniforms": {NAME: number | bool | [numbers]}, "width", "height",
-// "spp", "time", and for render "object": "sphere" | "plane" | "torus"}. `work_dir` holds the
-// job's temporary files, removed when it ends.
+// "spp", "time", "textures": {SAMPLER: {"path": image under `root`, "wrap": "repeat" | "clamp" |
+// "mirror"}}, and for render "object": "sphere" | "plane" | "torus"}. `work_dir` holds the
+// job's temporary files, removed when it ends. `root` is canonical.
 JobResult run_cpu_job(const std::string& command, const nlohmann::json& request,
                       const std::filesystem::path& executable, const std::filesystem::path& work_dir,
-                      const JobLimits& limits);
+                      const std::filesystem::path& root, const JobLimits& limits);
 
 }  // namespace proctex::cli::serve

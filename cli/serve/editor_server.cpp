@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <semaphore>
@@ -16,6 +17,7 @@
 #include "cli/glsl_json.h"
 #include "cli/serve/confined_path.h"
 #include "cli/serve/cpu_jobs.h"
+#include "cli/serve/library_files.h"
 #include "proctex/base/atomic_file.h"
 #include "proctex/base/error.h"
 
@@ -57,20 +59,6 @@ bool request_source(const Request& req, std::string& source, std::string& why) {
   return true;
 }
 
-void list_textures(const fs::path& root, Response& res) {
-  nlohmann::json list = nlohmann::json::array();
-  std::error_code ec;
-  fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec), end;
-  for (int seen = 0; !ec && it != end && seen < 10000; it.increment(ec), ++seen) {
-    if (it.depth() > 4) it.disable_recursion_pending();
-    if (it->is_regular_file(ec) && it->path().extension() == ".ptl")
-      list.push_back({{"path", fs::relative(it->path(), root, ec).generic_string()}});
-    if (list.size() >= 1000) break;
-  }
-  std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a["path"] < b["path"]; });
-  res.set_content(list.dump(), "application/json");
-}
-
 class Server {
  public:
   explicit Server(const ServeOptions& options)
@@ -91,12 +79,14 @@ class Server {
   httplib::Server::HandlerResponse check(const Request& req, Response& res) const;
   void cpu_job(const std::string& command, const Request& req, Response& res);
   void save(const Request& req, Response& res);
+  void send_image(const Request& req, Response& res);
 
   ServeOptions options_;
   fs::path root_, executable_, work_dir_;
   httplib::Server http_;
   std::set<std::string> hosts_, origins_;
   std::counting_semaphore<16> jobs_{2};
+  std::binary_semaphore images_{1};
   int listen_socket_ = -1;
 };
 
@@ -121,7 +111,7 @@ void Server::cpu_job(const std::string& command, const Request& req, Response& r
     return send_error(res, 503, "the server is busy with other renders; try again");
   JobResult result;
   try {
-    result = run_cpu_job(command, body, executable_, work_dir_, JobLimits{});
+    result = run_cpu_job(command, body, executable_, work_dir_, root_, JobLimits{});
   } catch (const std::exception& e) {
     result.status = 500;
     result.error = e.what();
@@ -129,6 +119,33 @@ void Server::cpu_job(const std::string& command, const Request& req, Response& r
   jobs_.release();
   if (!result.ok) return send_error(res, result.status, result.error);
   res.set_content(result.png, "image/png");
+}
+
+// An image of the library as the preview binds it (library_files.h), its size and level in headers.
+void Server::send_image(const Request& req, Response& res) {
+  std::string why;
+  const std::string relative = req.get_param_value("path");
+  const auto path = confine(root_, relative, why);
+  if (!path) return send_error(res, 400, relative.substr(0, 200) + ": " + why);
+  std::string ext = path->extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::error_code ec;
+  if (!fs::is_regular_file(*path, ec) || !image_extensions().count(ext)) return send_error(res, 404, relative + ": no such image");
+  // Images are decoded one at a time: a big one takes its memory once.
+  if (!images_.try_acquire_for(std::chrono::seconds(30))) return send_error(res, 503, "the server is busy; try again");
+  try {
+    const PreviewImage image = preview_image(*path, work_dir_);
+    images_.release();
+    res.set_header("X-Image-Size", std::to_string(image.width) + "x" + std::to_string(image.height));
+    res.set_header("X-Image-Level", std::to_string(image.level));
+    res.set_content(image.png, "image/png");
+  } catch (const std::exception& e) {
+    images_.release();
+    std::string message = e.what();
+    // The error names the file by its place under the root, as the request did.
+    for (std::size_t at; (at = message.find(path->string())) != std::string::npos;) message.replace(at, path->string().size(), relative);
+    send_error(res, 422, message);
+  }
 }
 
 void Server::save(const Request& req, Response& res) {
@@ -182,14 +199,20 @@ void Server::routes() {
     http_.Get("/", [](const Request&, Response& res) {
       send_error(res, 404, "the editor page is not built: run scripts/setup (it bundles web/ with npm)");
     });
-  http_.Get("/api/textures", [this](const Request&, Response& res) { list_textures(root_, res); });
+  http_.Get("/api/textures", [this](const Request&, Response& res) {
+    res.set_content(list_files(root_, texture_extensions()).dump(), "application/json");
+  });
+  http_.Get("/api/images", [this](const Request&, Response& res) {
+    res.set_content(list_files(root_, image_extensions()).dump(), "application/json");
+  });
+  http_.Get("/api/image", [this](const Request& req, Response& res) { send_image(req, res); });
   http_.Get("/api/texture", [this](const Request& req, Response& res) {
     std::string why;
     const std::string relative = req.get_param_value("path");
     const auto path = confine(root_, relative, why);
     if (!path) return send_error(res, 400, relative.substr(0, 200) + ": " + why);
     std::error_code ec;
-    if (!fs::is_regular_file(*path, ec) || path->extension() != ".ptl")
+    if (!fs::is_regular_file(*path, ec) || !texture_extensions().count(path->extension().string()))
       return send_error(res, 404, relative + ": no such texture");
     if (fs::file_size(*path, ec) > options_.max_body) return send_error(res, 413, relative + ": too large");
     std::ifstream in(*path, std::ios::binary);

@@ -158,6 +158,7 @@ class PyTexture {
     } else {
       const image::Image image = array_image(py::reinterpret_borrow<py::object>(value), name.c_str());
       parameters_->set_texture(name, texture::make_image_texture(image, vm::TextureWrap::Repeat, false, name));
+      texture::bind_channel_resolution(*parameters_, name);
     }
     if (std::find(set_names_.begin(), set_names_.end(), name) == set_names_.end()) set_names_.push_back(name);
   }

@@ -224,5 +224,15 @@ expect_error 2 "missing.png: no such file" maketx "$dir/missing.png" -o "$dir/ou
 expect_error 2 "--tile: expected 8 to 1024 texels, got 4" maketx "$dir/checker.png" -o "$dir/out/t.exr" --tile 4
 [ ! -e "$dir/out/t.exr" ] && [ ! -e "$dir/out/m.exr" ] || fail "a failed maketx left a file"
 
+# Shadertoy's iChannelResolution follows the images bound to the channels (0 where none is).
+cat >"$dir/channels.glsl" <<'EOF2'
+void mainImage(out vec4 c, in vec2 f) {
+  c = vec4(iChannelResolution[0].xy, iChannelResolution[1].x, iChannelResolution[0].z) + 0.0 * texture(iChannel0, f).r;
+}
+EOF2
+"$proctex" bake "$dir/channels.glsl" --size 1x1 --set iChannel0="$dir/checker_tx.exr" -o "$dir/channels.npy" 2>/dev/null || fail "bake reading iChannelResolution"
+/usr/bin/python3 -c "import numpy as np, sys; v = np.load(sys.argv[1])[0, 0]; assert list(v) == [64, 64, 0, 1], v" "$dir/channels.npy" \
+  || fail "iChannelResolution does not follow the bound images"
+
 [ "$failures" -eq 0 ] && echo "ptl cli: all passed"
 exit $((failures > 0))

@@ -6,7 +6,7 @@ import { EditorView, basicSetup } from 'codemirror';
 import { cpp } from '@codemirror/lang-cpp';
 import { setDiagnostics } from '@codemirror/lint';
 import { Preview } from './preview.js';
-import { buildWidgets } from './uniform_widgets.js';
+import { appendImageWidgets, buildWidgets } from './uniform_widgets.js';
 
 const NEW_TEXTURE = `// A new texture: edit me.
 uniform float Frequency = 6.0;  // range 1..20
@@ -28,6 +28,8 @@ let uniforms = [];
 let uniformKey = '';
 let compiled = 0;  // how many compile answers have arrived (for tests)
 let current = '';  // the path of the open texture under --root
+let images = [];   // the images under --root, for the samplers
+const bindings = {};  // sampler name -> { path, wrap }: what the preview and the CPU jobs bind
 
 function say(text, error = false) {
   status.textContent = text;
@@ -69,14 +71,15 @@ async function compileNow() {
     say(`${errors.length} error${errors.length === 1 ? '' : 's'}: ${errors[0]?.message ?? ''}`, true);
   } else {
     try {
-      const key = JSON.stringify(result.uniforms.map((u) => [u.name, u.type, u.range]));
+      const key = JSON.stringify([result.uniforms.map((u) => [u.name, u.type, u.range]), result.textures]);
       uniforms = result.uniforms;
       if (key !== uniformKey) {
         uniformKey = key;
         buildWidgets($('uniforms'), uniforms, values, (name, value) => { values[name] = value; preview.setValue(name, value); });
+        appendImageWidgets($('uniforms'), result.textures, images, bindings, bindImage);
       }
       preview.values = values;
-      preview.setShader(result.glsl, uniforms, result.reads_time);
+      preview.setShader(result.glsl, uniforms, result.reads_time, result.textures);
       say('ok');
     } catch (e) {
       say(`the browser could not compile the GLSL: ${e.message}`, true);
@@ -101,7 +104,56 @@ function cpuRequest(extra) {
   const sent = {};
   // The tools' uniforms are left to the command, which binds them for its own image.
   for (const u of uniforms) if (!u.convention) sent[u.name] = values[u.name] ?? u.default;
-  return JSON.stringify({ source: view.state.doc.toString(), uniforms: sent, ...extra });
+  return JSON.stringify({ source: view.state.doc.toString(), uniforms: sent, textures: bindings, ...extra });
+}
+
+// Binds an image of the served directory to a sampler, in the preview (as the server decodes
+// it, a smaller mip level for images over 2048 texels a side) and for Render and Bake.
+let imagesLoaded = 0;  // how many images the preview has bound (for tests)
+async function bindImage(name, path, wrap) {
+  if (!path) {
+    delete bindings[name];
+    preview.setImage(name, null);
+    return;
+  }
+  bindings[name] = { path, wrap };
+  try {
+    const response = await fetch(`/api/image?path=${encodeURIComponent(path)}`);
+    if (!response.ok) throw new Error((await response.json()).error);
+    const size = (response.headers.get('X-Image-Size') || '').split('x').map(Number);
+    const url = URL.createObjectURL(await response.blob());
+    const image = new Image();
+    await new Promise((done, fail) => { image.onload = done; image.onerror = () => fail(new Error('cannot decode it')); image.src = url; });
+    URL.revokeObjectURL(url);
+    if (bindings[name]?.path !== path) return;  // another choice came meanwhile
+    preview.setImage(name, image, wrap, size.length === 2 && size.every((v) => v > 0) ? size : undefined);
+    imagesLoaded += 1;
+    document.body.dataset.images = String(imagesLoaded);
+    say(`${name}: ${path}`);
+  } catch (e) {
+    say(`image ${path}: ${e.message}`, true);
+  }
+}
+
+// A texture's first line may name its images, relative to its own file, as the examples'
+// shaders do: "// ...; textures: NAME=IMAGE[:WRAP] NAME=IMAGE...".
+function bindNamedImages(source, path) {
+  const line = source.split('\n', 1)[0];
+  const listed = /^\/\/.*\btextures:\s*([^;]+)/.exec(line);
+  if (!listed) return;
+  const base = path.includes('/') ? path.slice(0, path.lastIndexOf('/') + 1) : '';
+  for (const entry of listed[1].trim().split(/[\s,]+/)) {
+    const [name, file] = entry.split('=');
+    if (!name || !file) continue;
+    const wrapped = /^(.*):(repeat|clamp|mirror)$/.exec(file);
+    const parts = (base + (wrapped ? wrapped[1] : file)).split('/');
+    const resolved = [];
+    for (const part of parts) {
+      if (part === '..') resolved.pop();
+      else if (part !== '.' && part !== '') resolved.push(part);
+    }
+    bindImage(name, resolved.join('/'), wrapped ? wrapped[2] : 'repeat');
+  }
 }
 
 $('shape').addEventListener('change', () => preview.setShape($('shape').value));
@@ -146,7 +198,9 @@ async function open(path) {
   current = path;
   values = {};
   uniformKey = '';
-  view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: await response.text() } });
+  const source = await response.text();
+  view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: source } });
+  bindNamedImages(source, path);
 }
 
 $('textures').addEventListener('change', () => {
@@ -159,10 +213,11 @@ $('textures').addEventListener('change', () => {
   try {
     const list = await (await fetch('/api/textures')).json();
     for (const t of list) $('textures').append(new Option(t.path, t.path));
-  } catch { /* the list stays empty */ }
+    images = (await (await fetch('/api/images')).json()).map((i) => i.path);
+  } catch { /* the lists stay empty */ }
   const wanted = new URLSearchParams(location.search).get('texture');
   if (wanted) { $('textures').value = wanted; await open(wanted); } else compileNow();
 })();
 
 // For the browser tests and the curious: the editor's parts.
-window.proctexEditor = { view, preview, get values() { return values; } };
+window.proctexEditor = { view, preview, bindImage, get values() { return values; }, get bindings() { return bindings; } };

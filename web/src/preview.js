@@ -2,6 +2,7 @@
 // sphere or torus. The vertex shader supplies the varyings of glsl/emitter.h in object space:
 // P and Pref the position, N the normal, uv the surface parameters, I the view direction. The
 // plane is the unit square seen straight on, exactly as `proctex bake` shades it.
+import { uploadImageTexture } from './image_textures.js';
 import { meshFor } from './shapes.js';
 
 const VERTEX = `#version 300 es
@@ -54,6 +55,8 @@ export class Preview {
     this.shape = 'plane';
     this.values = {};
     this.uniforms = [];
+    this.textures = [];  // the samplers' names, bound to texture units 0, 1, ... in this order
+    this.images = {};    // sampler name -> { texture, width, height }, what setImage bound
     this.animated = false;
     this.start = performance.now();
     this.meshes = {};
@@ -69,7 +72,7 @@ export class Preview {
   }
 
   // Replaces the fragment shader; throws with the driver's log when it does not compile.
-  setShader(fragment, uniforms, readsTime) {
+  setShader(fragment, uniforms, readsTime, textures = []) {
     const gl = this.gl;
     const program = gl.createProgram();
     gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, VERTEX));
@@ -80,6 +83,7 @@ export class Preview {
     if (this.program) gl.deleteProgram(this.program);
     this.program = program;
     this.uniforms = uniforms;
+    this.textures = textures;
     this.animated = readsTime || uniforms.some((u) => u.convention && /time|delta|frame|date/i.test(u.name));
     this.draw();
   }
@@ -93,11 +97,33 @@ export class Preview {
       u_resolution: [w, h], u_time: time, u_delta: 1 / 60, u_mouse: [mx, my], u_date: [1970, 0, 1, time],
       iResolution: [w, h, 1], iTime: time, iTimeDelta: 1 / 60, iFrame: this.frames, iFrameRate: 60,
       iMouse: [mx, my, mx, my], iDate: [1970, 0, 1, time], iSampleRate: 44100,
-      iChannelTime: [time, time, time, time], iChannelResolution: new Array(12).fill(0),
+      iChannelTime: [time, time, time, time], iChannelResolution: this.channelResolution(),
     };
     return values[name];
   }
   setValue(name, value) { this.values[name] = value; this.draw(); }
+
+  // Binds a decoded image (an HTMLImageElement; null unbinds) to sampler `name`. `size` is the
+  // image's own [width, height] when the server sent a smaller mip level of it.
+  setImage(name, image, wrap, size) {
+    const gl = this.gl;
+    if (this.images[name]) gl.deleteTexture(this.images[name].texture);
+    delete this.images[name];
+    if (image) {
+      gl.activeTexture(gl.TEXTURE0);
+      const [width, height] = size ?? [image.naturalWidth, image.naturalHeight];
+      this.images[name] = { texture: uploadImageTexture(gl, image, wrap), width, height };
+    }
+    this.draw();
+  }
+
+  // Shadertoy's iChannelResolution: the sizes of the images bound to iChannel0..3.
+  channelResolution() {
+    return [0, 1, 2, 3].flatMap((i) => {
+      const image = this.images[`iChannel${i}`];
+      return image ? [image.width, image.height, 1] : [0, 0, 0];
+    });
+  }
 
   mesh(shape) {
     if (!this.meshes[shape]) {
@@ -153,6 +179,12 @@ export class Preview {
     if (timeLoc !== null) gl.uniform1f(timeLoc, time);
     for (const info of this.uniforms)
       this.setUniform(program, info, info.convention ? this.frameValue(info.name, time) : this.values[info.name] ?? info.default);
+    this.textures.forEach((name, unit) => {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(gl.TEXTURE_2D, this.images[name]?.texture ?? null);  // none: black, as unbound in GL
+      const loc = gl.getUniformLocation(program, name);
+      if (loc !== null) gl.uniform1i(loc, unit);
+    });
     this.frames += 1;
     const mesh = this.mesh(this.shape);
     gl.bindVertexArray(mesh.vao);

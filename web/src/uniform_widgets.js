@@ -88,3 +88,33 @@ export function buildWidgets(form, uniforms, values, onChange) {
     form.append(label, cell);
   }
 }
+
+// A row per sampler2D: the image bound to it, chosen from the served directory's images
+// (`images`, paths under --root), and its wrap mode. onChange(name, path or '', wrap).
+export function appendImageWidgets(form, samplers, images, bindings, onChange) {
+  for (const name of samplers) {
+    const label = document.createElement('label');
+    label.textContent = `sampler2D ${name}`;
+    label.htmlFor = `u-${name}`;
+    const cell = document.createElement('span');
+    const choice = document.createElement('select');
+    choice.id = `u-${name}`;
+    choice.dataset.sampler = name;
+    choice.append(new Option('(no image)', ''));
+    for (const path of images) choice.append(new Option(path, path));
+    const wrap = document.createElement('select');
+    wrap.dataset.wrap = name;
+    for (const w of ['repeat', 'clamp', 'mirror']) wrap.append(new Option(w, w));
+    const bound = bindings[name];
+    if (bound) {
+      if (!images.includes(bound.path)) choice.append(new Option(bound.path, bound.path));
+      choice.value = bound.path;
+      wrap.value = bound.wrap;
+    }
+    const changed = () => onChange(name, choice.value, wrap.value);
+    choice.addEventListener('change', changed);
+    wrap.addEventListener('change', changed);
+    cell.append(choice, wrap);
+    form.append(label, cell);
+  }
+}

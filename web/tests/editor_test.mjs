@@ -1,6 +1,8 @@
 // Browser tests of the live editor, with puppeteer-core driving Debian's Chromium:
 //   a typed syntax error shows a marker on its line; fixing it updates the preview;
-//   a slider changes the picture; Render returns the CPU's image.
+//   a slider changes the picture; Render returns the CPU's image; images named by a texture's
+//   first line are bound, the preview of an image texture matches the CPU's bake, and the
+//   sampler's image list rebinds it.
 //   node web/tests/editor_test.mjs PROCTEX TEXTURE_DIR
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -12,6 +14,16 @@ import { startServer } from './start_server.mjs';
 const [proctex, textures] = process.argv.slice(2);
 const root = fs.mkdtempSync(path.join(os.tmpdir(), 'proctex-editor-test-'));
 fs.copyFileSync(path.join(textures, 'marble.ptl'), path.join(root, 'marble.ptl'));
+fs.mkdirSync(path.join(root, 'shaders'));
+fs.mkdirSync(path.join(root, 'exemplars'));
+for (const name of ['bark.png', 'bricks.png'])
+  fs.copyFileSync(path.join(textures, '..', 'exemplars', name), path.join(root, 'exemplars', name));
+// An image repeated and minified (mip levels), as the CPU and the GPU both filter it.
+fs.writeFileSync(path.join(root, 'shaders', 'wrapped.ptl'), `// textures: image=../exemplars/bark.png:mirror
+uniform sampler2D image;
+varying vec2 uv;
+void main() { gl_FragColor = vec4(texture(image, uv * 3.3 - 0.4).rgb, 1.0); }
+`);
 const server = await startServer(proctex, root);
 const browser = await launch();
 let failed = false;
@@ -118,6 +130,53 @@ try {
     });
     assert.ok(colours > 100, `the render has only ${colours} colours`);
     assert.match(await page.$eval('#status', (e) => e.textContent), /rendered/);
+  });
+
+  await test('a texture binds the images its first line names, and the preview matches the bake', async () => {
+    await page.goto(`${server.url}/?texture=shaders/wrapped.ptl`);
+    await page.waitForFunction(() => Number(document.body.dataset.images || 0) >= 1 && Number(document.body.dataset.compiled || 0) >= 1,
+                               { timeout: 20000 });
+    await page.waitForSelector('select[data-sampler="image"]');
+    assert.equal(await page.$eval('select[data-sampler="image"]', (s) => s.value), 'exemplars/bark.png');
+    assert.equal(await page.$eval('select[data-wrap="image"]', (s) => s.value), 'mirror');
+    const [gpu, cpu] = await page.evaluate(async () => {
+      const { preview, view, bindings } = window.proctexEditor;
+      preview.draw();
+      const gl = preview.gl, w = preview.canvas.width, h = preview.canvas.height;
+      const data = new Uint8Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
+      const rows = [];  // top row first, as the bake's PNG
+      for (let y = h - 1; y >= 0; --y) rows.push(...data.subarray(y * w * 4, (y + 1) * w * 4));
+      const response = await fetch('/api/bake', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+        body: JSON.stringify({ source: view.state.doc.toString(), textures: bindings, width: w, height: h }) });
+      if (!response.ok) throw new Error(`bake: ${(await response.json()).error}`);
+      const image = await createImageBitmap(await response.blob(), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+      const c = new OffscreenCanvas(w, h), g = c.getContext('2d');
+      g.drawImage(image, 0, 0);
+      return [rows, Array.from(g.getImageData(0, 0, w, h).data)];
+    });
+    let close = 0;
+    for (let i = 0; i < gpu.length; i += 4)
+      if ([0, 1, 2].every((k) => Math.abs(gpu[i + k] - cpu[i + k]) <= 8)) close += 1;
+    const share = close / (gpu.length / 4);
+    console.log(`  preview against bake: ${(100 * share).toFixed(1)}% of pixels within 8/255`);
+    assert.ok(share >= 0.95, `only ${(100 * share).toFixed(1)}% of the preview's pixels are within 8/255 of the bake`);
+  });
+
+  await test('the image list rebinds a sampler, and Render uses it', async () => {
+    const before = await pixels();
+    const n = await page.evaluate(() => Number(document.body.dataset.images || 0));
+    await page.select('select[data-sampler="image"]', 'exemplars/bricks.png');
+    await page.waitForFunction((k) => Number(document.body.dataset.images || 0) > k, { timeout: 20000 }, n);
+    const after = await pixels();
+    assert.ok(difference(before, after) > 2, `the picture changed by ${difference(before, after)} per channel`);
+    await page.click('#render');
+    await page.waitForFunction(() => /rendered|failed/.test(document.getElementById('status').textContent), { timeout: 60000 });
+    assert.match(await page.$eval('#status', (e) => e.textContent), /rendered/);
+    await page.select('select[data-sampler="image"]', '');
+    await page.click('#render');
+    await page.waitForFunction(() => /failed/.test(document.getElementById('status').textContent), { timeout: 60000 });
+    assert.match(await page.$eval('#status', (e) => e.textContent), /sampler2D 'image' \(line 2\) has no image/);
   });
 } finally {
   await browser.close();

@@ -7,6 +7,8 @@
 //   renderPasted: a shader as its own tool runs it (glslCanvas: GLSL ES 1.00 or 3.00 with
 //           u_resolution, u_time, u_mouse; Shadertoy: mainImage wrapped as Shadertoy wraps it),
 //           with the uniform values texture/conventions.cpp binds on the CPU.
+import { uploadImageTexture } from '../src/image_textures.js';
+
 export const harnessPage = `<!doctype html><html><body><canvas id="c" width="1" height="1"></canvas><script>
 const planeVertex = \`#version 300 es
 in vec2 corner;
@@ -143,26 +145,16 @@ out vec4 shadertoy_out;
 const shadertoyMain = \`
 void main() { vec4 c = vec4(0.0, 0.0, 0.0, 1.0); mainImage(c, gl_FragCoord.xy); shadertoy_out = c; }\`;
 
-// Image textures as proctex reads them: sRGB-decoded (SRGB8_ALPHA8), the image's bottom row at
-// t = 0 (GL's convention), no colour management, mipmapped, LINEAR_MIPMAP_LINEAR, wrapped.
+// Image textures bound as the editor binds them (web/src/image_textures.js, inlined here).
 // textures: [{name, url (a data URL of the file), wrap: repeat|clamp|mirror}].
+${uploadImageTexture.toString()}
 async function bindTextures(program, textures) {
-  const wraps = { repeat: gl.REPEAT, clamp: gl.CLAMP_TO_EDGE, mirror: gl.MIRRORED_REPEAT };
   for (let unit = 0; unit < (textures || []).length; ++unit) {
     const t = textures[unit];
     const image = new Image();
     await new Promise((done, fail) => { image.onload = done; image.onerror = () => fail(new Error('cannot decode ' + t.name)); image.src = t.url; });
-    const texture = gl.createTexture();
     gl.activeTexture(gl.TEXTURE0 + unit);
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
-    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.SRGB8_ALPHA8, gl.RGBA, gl.UNSIGNED_BYTE, image);
-    gl.generateMipmap(gl.TEXTURE_2D);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wraps[t.wrap || 'repeat']);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wraps[t.wrap || 'repeat']);
+    uploadImageTexture(gl, image, t.wrap || 'repeat');
     const loc = gl.getUniformLocation(program, t.name);
     if (loc !== null) gl.uniform1i(loc, unit);
   }

@@ -33,4 +33,8 @@ bool is_convention_uniform(std::string_view name);
 void bind_conventions(vm::ParameterValues& values, const FrameInputs& frame,
                       std::span<const std::string> keep = {});
 
+// After an image is bound to Shadertoy's iChannel0..3: the channel's entry of
+// iChannelResolution, when the program declares it without a value, becomes (width, height, 1).
+void bind_channel_resolution(vm::ParameterValues& values, std::string_view sampler);
+
 }  // namespace proctex::texture

@@ -4,6 +4,7 @@
 
 #include "proctex/base/error.h"
 #include "proctex/ir/printer.h"
+#include "proctex/texture/conventions.h"
 #include "proctex/texture/image_texture.h"
 
 namespace proctex::texture {
@@ -70,6 +71,7 @@ void apply_setting(vm::ParameterValues& values, const std::string& setting) {
     if (slot.name == name) {
       try {
         values.set_texture(name, load_image_texture(setting.substr(equals + 1)));
+        bind_channel_resolution(values, name);
       } catch (const UserError& e) {
         throw UserError(std::string(e.what()) + " (sampler2D '" + name + "', line " + std::to_string(slot.loc.line) + ")");
       }

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <fstream>
 
+#include "cli/serve/confined_path.h"
 #include "proctex/base/srgb.h"
 #include "proctex/image/image_io.h"
 #include "proctex/texture/image_texture.h"
@@ -22,8 +23,11 @@ nlohmann::json list_files(const fs::path& root, const std::set<std::string>& ext
     if (it.depth() > 4) it.disable_recursion_pending();
     std::string ext = it->path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (it->is_regular_file(ec) && extensions.count(ext))
-      list.push_back({{"path", fs::relative(it->path(), root, ec).generic_string()}});
+    if (!it->is_regular_file(ec) || !extensions.count(ext)) continue;
+    // Named as found under the root; a link that leads out of it is not offered (nor served).
+    const std::string relative = it->path().lexically_relative(root).generic_string();
+    std::string why;
+    if (confine(root, relative, why)) list.push_back({{"path", relative}});
     if (list.size() >= 1000) break;
   }
   std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a["path"] < b["path"]; });

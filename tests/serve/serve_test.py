@@ -98,6 +98,11 @@ def security(proctex, textures):
     with open(os.path.join(work, "secret.ptl"), "w") as f:
         f.write("// outside the root\n")
     os.symlink(os.path.join(work, "secret.ptl"), os.path.join(root, "escape.ptl"))
+    shutil.copy(os.path.join(textures, "..", "exemplars", "bark.png"), os.path.join(root, "sub"))
+    shutil.copy(os.path.join(textures, "..", "exemplars", "bark.png"), os.path.join(work, "outside.png"))
+    os.symlink(os.path.join(work, "outside.png"), os.path.join(root, "escape.png"))
+    with open(os.path.join(root, "broken.png"), "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + b"\0" * 40)
     server = Server(proctex, root)
     try:
         p = server.port
@@ -111,7 +116,7 @@ def security(proctex, textures):
         status, _ = server.request("POST", "/api/compile", "x" * (2 << 20), {"Content-Type": "text/plain"})
         check(status == 413, f"a 2 MiB body is refused with 413 (got {status})")
         status, body = server.json("GET", "/api/textures")
-        check(status == 200 and {"path": "marble.ptl"} in body, "the texture list names marble.ptl")
+        check(status == 200 and [t["path"] for t in body] == ["marble.ptl"], f"the texture list names marble.ptl alone ({body})")
         for path, what in [("../secret.ptl", "'..'"), ("/etc/passwd", "relative"), ("escape.ptl", "outside"),
                            ("sub/../../secret.ptl", "'..'")]:
             status, body = server.json("GET", "/api/texture?path=" + path)
@@ -141,6 +146,28 @@ def security(proctex, textures):
         status, data = server.request("POST", "/api/bake", json.dumps({"source": open(os.path.join(textures, "marble.ptl")).read(),
                                                                        "width": 32, "height": 16}))
         check(status == 200 and data[:8] == b"\x89PNG\r\n\x1a\n", "a bake returns a PNG")
+        # Images: listed, served as a sampler reads them, confined to the root like textures.
+        status, body = server.json("GET", "/api/images")
+        check(status == 200 and [i["path"] for i in body] == ["broken.png", "sub/bark.png"],
+              f"the image list names the images under the root, not a link out of it ({body})")
+        status, data = server.request("GET", "/api/image?path=sub/bark.png")
+        check(status == 200 and data[:8] == b"\x89PNG\r\n\x1a\n", "GET an image returns a PNG")
+        for path, what in [("../outside.png", "'..'"), ("escape.png", "outside"), ("marble.ptl", "no such image")]:
+            status, body = server.json("GET", "/api/image?path=" + path)
+            check(status in (400, 404) and what in body["error"], f"GET image {path} is refused ({body})")
+        status, body = server.json("GET", "/api/image?path=broken.png")
+        check(status == 422 and body["error"].startswith("broken.png: cannot read image"), f"a broken image is a 422 naming it ({body})")
+        sampled = "uniform sampler2D image;\nvarying vec2 uv;\nvoid main() { gl_FragColor = texture(image, uv); }\n"
+        for binding, what in [({"path": "escape.png"}, "outside"), ({"path": "sub/bark.png", "wrap": "tile"}, "wrap"),
+                              ("sub/bark.png", "expected"), ({"path": "../outside.png"}, "'..'")]:
+            status, body = server.json("POST", "/api/bake", json.dumps({"source": sampled, "textures": {"image": binding}}))
+            check(status == 400 and what in body["error"], f"a bake binding {binding} is refused ({body})")
+        status, body = server.json("POST", "/api/bake", json.dumps({"source": sampled, "textures": {"image": {"path": "broken.png"}}}))
+        check(status == 422 and "broken.png: cannot read image" in body["error"] and work not in body["error"],
+              f"a bake of a broken image is a 422 naming it under the root ({body})")
+        status, data = server.request("POST", "/api/bake", json.dumps({"source": sampled, "width": 16, "height": 16,
+                                                                       "textures": {"image": {"path": "sub/bark.png", "wrap": "clamp"}}}))
+        check(status == 200 and data[:8] == b"\x89PNG\r\n\x1a\n", "a bake with a bound image returns a PNG")
         check(server.alive(), "the server still answers after every hostile request")
     finally:
         server.stop()

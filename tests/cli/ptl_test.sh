@@ -224,6 +224,18 @@ expect_error 2 "missing.png: no such file" maketx "$dir/missing.png" -o "$dir/ou
 expect_error 2 "--tile: expected 8 to 1024 texels, got 4" maketx "$dir/checker.png" -o "$dir/out/t.exr" --tile 4
 [ ! -e "$dir/out/t.exr" ] && [ ! -e "$dir/out/m.exr" ] || fail "a failed maketx left a file"
 
+# An image past what is read whole (70000 texels wide: over 65536 a side) is refused with the
+# way out, and maketx converts it by bands into a texture that bakes.
+/usr/bin/python3 -c "
+import sys, numpy as np
+from PIL import Image
+Image.fromarray((np.arange(70000)[None, :].repeat(4, 0) % 256).astype(np.uint8)).save(sys.argv[1])" "$dir/wide.png"
+expect_error 2 "wide.png: cannot read image: the image is 70000x4, too large to read; make it a tiled texture, read a tile at a time: proctex maketx" \
+  bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/wide.png" -o "$dir/out/x.png"
+"$proctex" maketx "$dir/wide.png" -o "$dir/wide_tx.exr" >"$dir/maketx.txt" 2>&1 && grep -q "70000x4, 17 levels" "$dir/maketx.txt" \
+  || fail "maketx of an image too large to read whole: $(cat "$dir/maketx.txt")"
+"$proctex" bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/wide_tx.exr" -o "$dir/wide.npy" 2>/dev/null || fail "bake with the wide tiled texture"
+
 # Shadertoy's iChannelResolution follows the images bound to the channels (0 where none is).
 cat >"$dir/channels.glsl" <<'EOF2'
 void mainImage(out vec4 c, in vec2 f) {

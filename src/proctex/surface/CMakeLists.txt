@@ -14,7 +14,8 @@ add_library(proctex_surface
   statistics.cpp
   hierarchy.cpp
   direction_field.cpp
-  sweep.cpp)
+  sweep.cpp
+  curvature.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
 
@@ -31,6 +32,7 @@ if(PROCTEX_BUILD_TESTS)
       hierarchy_test.cpp
       direction_field_test.cpp
       sweep_test.cpp
+      curvature_test.cpp
     LIBS proctex::surface Eigen3::Eigen)
   target_compile_definitions(surface_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -38,6 +38,7 @@ struct RenderArgs {
   float time = 0.0f;
   int frame = 0;
   std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
+  float curvature_scale = 0.0f;
 };
 
 std::string lower_extension(const std::filesystem::path& p) {
@@ -50,6 +51,9 @@ std::string lower_extension(const std::filesystem::path& p) {
 render::Scene texture_scene(const RenderArgs& a) {
   render::Scene scene = render::object_scene(a.input, a.object, a.settings);
   for (const std::string& text : a.fields) scene.objects[0].fields.push_back(parse_field(text));
+  if (a.curvature_scale < 0.0f || !std::isfinite(a.curvature_scale))
+    throw UserError("--curvature-scale: expected a distance >= 0, got " + std::to_string(a.curvature_scale));
+  scene.objects[0].curvature_scale = a.curvature_scale;
   return scene;
 }
 
@@ -106,7 +110,7 @@ void run_render(const RenderArgs& a) {
   const image::WriteOptions write = render_write_options(a, !aovs.empty());
   render::Scene scene;
   if (lower_extension(a.input) == ".toml") {
-    if (!a.settings.empty() || a.object_given || !a.fields.empty())
+    if (!a.settings.empty() || a.object_given || !a.fields.empty() || a.curvature_scale != 0.0f)
       throw UserError(a.input + ": --object, --set and --field apply to a texture; a scene file sets its "
                                 "objects, their parameters and fields itself");
     scene = render::load_scene(a.input);
@@ -210,6 +214,8 @@ void add_render_command(CLI::App& app) {
                   "[INPUT=]CELLS.ply:PROPERTY: a surface field for the texture's `in float INPUT;` "
                   "(e.g. the cells of proctex rd --mesh), looked up at each point; for `in vec3 INPUT;`, "
                   "CELLS.ply:a,b,c or CELLS.ply:color (the points of proctex synth --mesh)");
+  cmd->add_option("--curvature-scale", a->curvature_scale,
+                  "DISTANCE: meshes' curvature inputs averaged over this radius, in the file's units (0: each vertex's ring)");
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");
   cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");

@@ -9,6 +9,7 @@ add_library(proctex_render
   renderer.cpp
   detail/embree_scene.cpp
   detail/fields.cpp
+  detail/geometry_inputs.cpp
   detail/prepared.cpp
   detail/shading.cpp
   detail/tile_merge.cpp)
@@ -22,6 +23,7 @@ if(PROCTEX_BUILD_TESTS)
       lathe_test.cpp
       scene_file_test.cpp
       renderer_test.cpp
+      curvature_inputs_test.cpp
     LIBS proctex::render)
   target_compile_definitions(render_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

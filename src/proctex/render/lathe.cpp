@@ -178,4 +178,44 @@ std::vector<Vec2f> vase_profile() {
   return profile;
 }
 
+std::vector<surface::Curvature> lathe_curvature(const std::vector<Vec2f>& profile, int segments) {
+  validate_lathe_profile(profile);
+  std::vector<Point2> points;
+  for (const Vec2f& p : profile) points.push_back(to_point(p));
+  const std::size_t n = points.size();
+  // Along the meridian: the signed turn (left, towards the axis on a profile going up the
+  // outside, is positive) over the mean length of the two segments; an end takes its neighbour's.
+  std::vector<double> meridian(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Point2 a = points[i] - points[i - 1], b = points[i + 1] - points[i];
+    const double turn = std::atan2(a.r * b.y - a.y * b.r, a.r * b.r + a.y * b.y);
+    meridian[i] = turn / (0.5 * (length(a) + length(b)));
+  }
+  if (n > 2) {
+    meridian[0] = meridian[1];
+    meridian[n - 1] = meridian[n - 2];
+  }
+  const std::size_t columns = static_cast<std::size_t>(segments) + 1;
+  std::vector<surface::Curvature> out(n * columns);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 normal = profile_normal(points, i);
+    const Point2 tangent{-normal.y, normal.r};  // the normal turned back counter-clockwise
+    const double around = points[i].r > 1e-9 ? normal.r / points[i].r : meridian[i];
+    for (std::size_t j = 0; j < columns; ++j) {
+      const double angle = 2.0 * kPi * static_cast<double>(j) / segments;
+      const Vec3f along = vec3(static_cast<float>(tangent.r * std::cos(angle)), static_cast<float>(tangent.y),
+                               static_cast<float>(tangent.r * std::sin(angle)));
+      const Vec3f circle = vec3(static_cast<float>(-std::sin(angle)), 0.0f, static_cast<float>(std::cos(angle)));
+      surface::Curvature& c = out[i * columns + j];
+      const bool meridian_first = meridian[i] >= around;
+      c.k1 = static_cast<float>(meridian_first ? meridian[i] : around);
+      c.k2 = static_cast<float>(meridian_first ? around : meridian[i]);
+      c.direction = meridian_first ? along : circle;
+      c.mean = 0.5f * (c.k1 + c.k2);
+      c.gaussian = c.k1 * c.k2;
+    }
+  }
+  return out;
+}
+
 }  // namespace proctex::render

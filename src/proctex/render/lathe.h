@@ -5,8 +5,12 @@
 
 #include "proctex/base/vec.h"
 #include "proctex/mesh/mesh.h"
+#include "proctex/surface/curvature.h"
 
 namespace proctex::render {
+
+// The segments around the axis the renderer revolves a lathe's profile in.
+inline constexpr int kLatheSegments = 96;
 
 // Throws UserError naming the first problem, points counted from 1: fewer than 2 points, a
 // non-finite coordinate, a negative radius, or two consecutive points that are the same (their
@@ -25,6 +29,12 @@ void validate_lathe_profile(const std::vector<Vec2f>& profile);
 // (points - 1) * segments * 2 triangles, counter-clockwise seen from the side the normals point
 // to; a triangle with a corner on the axis has zero area.
 mesh::TriangleMesh lathe_mesh(const std::vector<Vec2f>& profile, int segments);
+
+// The curvature at each vertex of lathe_mesh(profile, segments), exact for the profile as given:
+// along the profile (the meridian) its turning angle per length at each point, and around the
+// axis the normal's radial component over the radius (the meridian's on the axis), the larger
+// one k1 with its direction. Positive where the surface bends away from its normal.
+std::vector<surface::Curvature> lathe_curvature(const std::vector<Vec2f>& profile, int segments);
 
 // The cross-section of a vase about 1.04 tall, standing on y = 0, as a closed solid with a wall
 // about 0.02 thick: from the centre of its base out to the foot (radius 0.26), up the outside

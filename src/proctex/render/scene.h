@@ -81,6 +81,9 @@ struct Object {
   Deformation deformation;
   Material material;
   std::vector<FieldSource> fields;
+  // Meshes: the radius over which the curvature inputs are averaged (surface/curvature.h), in the
+  // mesh file's units; 0: each vertex's own ring.
+  float curvature_scale = 0.0f;
 };
 
 struct Background {

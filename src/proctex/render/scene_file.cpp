@@ -74,7 +74,7 @@ constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
 constexpr std::string_view kObjectKeys[] = {
     "name", "shape",     "radius", "minor_radius", "height",  "half_size",  "size",     "axis",
     "profile", "file", "translate", "rotate", "scale", "texture", "parameters", "textures", "material",
-    "deform", "fields"};
+    "deform", "fields", "curvature_scale"};
 constexpr std::string_view kMaterialKeys[] = {
     "diffuse", "specular", "roughness", "reflectivity", "transmission", "ior", "color"};
 constexpr std::string_view kDeformKeys[] = {"type", "amount"};
@@ -492,6 +492,7 @@ class SceneReader {
              "give surface fields to a texture, but the object has no texture");
       object.fields = read_fields(read_table(*node, prefix + ".fields"), prefix + ".fields");
     }
+    read_optional(table, prefix, "curvature_scale", object.curvature_scale, kNonNegative);
     return object;
   }
 

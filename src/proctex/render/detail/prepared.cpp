@@ -64,7 +64,7 @@ PreparedScene prepare(const Scene& scene, const texture::FrameInputs& frame) {
       case Shape::Kind::Lathe:
         p.triangles = true;
         p.mesh = lathe_mesh(object.shape.profile.empty() ? vase_profile() : object.shape.profile,
-                            96);
+                            kLatheSegments);
         break;
       case Shape::Kind::Mesh: {
         p.triangles = true;

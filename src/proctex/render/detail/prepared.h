@@ -5,10 +5,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "proctex/base/transform.h"
 #include "proctex/mesh/mesh.h"
+#include "proctex/render/detail/geometry_inputs.h"
 #include "proctex/render/scene.h"
 #include "proctex/surface/field_files.h"
 #include "proctex/texture/conventions.h"
@@ -47,7 +49,12 @@ struct PreparedObject {
   // A mesh fitted for --object: object-space points are p * fit_scale + fit_offset of the file's.
   float fit_scale = 1.0f;
   Vec3f fit_offset{};
-  std::vector<surface::BoundField> fields;  // one per field input of the texture
+  std::vector<surface::BoundField> fields;  // one per field input of the texture from files
+  // The texture's inputs computed from the surface (geometry_inputs.h), by binding name, and for
+  // triangles the curvature at each vertex (none for the projected torus, which is analytic).
+  std::vector<std::pair<std::string, GeometryInput>> geometry_inputs;
+  std::vector<surface::Curvature> vertex_curvature;
+  bool needs_curvature() const { return !geometry_inputs.empty(); }
 };
 
 struct PreparedScene {

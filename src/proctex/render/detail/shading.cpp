@@ -63,6 +63,7 @@ struct ObjectHit {
   Vec3f p, n;
   Vec2f uv;
   Vec4f color;  // the mesh's vertex colour, when the texture reads it
+  surface::Curvature curvature;  // when the texture reads it (geometry_inputs.h)
 };
 
 // Bump mapping from a height h on the surface (Mikkelsen 2010, "Bump mapping unparametrized
@@ -107,6 +108,7 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
     h.p = origin + dir * r.ray.tfar;
     h.n = normalize(vec3(r.hit.Ng_x, r.hit.Ng_y, r.hit.Ng_z));
     h.uv = Vec2f{{r.hit.u, r.hit.v}};
+    if (o.needs_curvature()) h.curvature = shape_curvature(o.source->shape, h.p, h.n);
     return h;
   }
   if (o.projected_torus) {
@@ -126,6 +128,7 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
       h.uv = Vec2f{{around < 0.0f ? around / kTwoPi + 1.0f : around / kTwoPi,
                     tube < 0.0f ? tube / kTwoPi + 1.0f : tube / kTwoPi}};
     }
+    if (o.needs_curvature()) h.curvature = shape_curvature(shape, h.p, h.n);
     return h;
   }
   const auto& tri = o.mesh.triangles[r.hit.primID];
@@ -149,6 +152,10 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
   if (o.needs_color) {
     const auto& c = o.mesh.colors;
     h.color = c[tri[0]] * b0 + c[tri[1]] * b1 + c[tri[2]] * b2;
+  }
+  if (!o.vertex_curvature.empty()) {
+    const auto& k = o.vertex_curvature;
+    h.curvature = surface::interpolate_curvature(k[tri[0]], k[tri[1]], k[tri[2]], b0, b1, b2, h.n);
   }
   return h;
 }
@@ -350,8 +357,11 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
         for (int c = 0; c < 4; ++c) batch.Cd[c] = in.at(11 + c);
       thread_local std::vector<float> field_planes;
       thread_local std::vector<vm::FieldInput> field_table;
-      if (!object.fields.empty()) {
-        sample_fields(object, m, batch.P, batch.N, field_planes, field_table);
+      if (!object.fields.empty() || object.needs_curvature()) {
+        thread_local std::vector<surface::Curvature> curvature;
+        curvature.resize(object.needs_curvature() ? m : 0);
+        for (std::size_t s = 0; s < curvature.size(); ++s) curvature[s] = hits[s].curvature;
+        sample_fields(object, m, batch.P, batch.N, field_planes, field_table, curvature.data());
         batch.fields = field_table;
       }
       vm::OutputBatch out;

@@ -1,0 +1,193 @@
+// The curvature inputs of textures in renders (`in float curvature;`, gaussian_curvature,
+// principal, principal_dir): the closed forms on the analytic shapes (within 1%), a lathe's from
+// its profile, and a fine icosphere mesh's estimates (within 5%), at every pixel that sees the
+// object; and a clear error for an input of the wrong type.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <string>
+
+#include "proctex/base/error.h"
+#include "proctex/render/renderer.h"
+#include "proctex/surface/test_meshes.h"
+
+namespace proctex::render {
+namespace {
+namespace fs = std::filesystem;
+
+// Mode 0: (curvature, gaussian_curvature, k1); 1: (k2, 0, 0); 2: principal_dir; 3: P.
+const char* const kTexture = R"(in float curvature;
+in float gaussian_curvature;
+in vec2 principal;
+in vec3 principal_dir;
+varying vec3 P;
+uniform int Mode = 0;
+void main() {
+  vec3 c = Mode == 0 ? vec3(curvature, gaussian_curvature, principal.x)
+         : Mode == 1 ? vec3(principal.y, 0.0, 0.0) : Mode == 2 ? principal_dir : P;
+  gl_FragColor = vec4(c, 1.0);
+}
+)";
+
+class CurvatureInputs : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("proctex_curvature_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    texture_ = (dir_ / "curvature.ptl").string();
+    std::ofstream(texture_) << kTexture;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // The object alone, seen from above and in front, each pixel one sample.
+  Scene scene_of(const Shape& shape) const {
+    Scene scene;
+    scene.settings.width = scene.settings.height = 48;
+    scene.settings.filter = Settings::Filter::Box;
+    scene.camera.position = vec3(0.0f, 3.0f, -5.0f);
+    Object object;
+    object.shape = shape;
+    object.texture = texture_;
+    scene.objects.push_back(object);
+    return scene;
+  }
+
+  // Per pixel that sees the object: the texture's output in each mode, and the normal.
+  struct Pixel {
+    std::array<float, 3> mode[4];
+    Vec3f normal;
+  };
+  std::vector<Pixel> pixels(Scene scene) const {
+    std::vector<RenderResult> results;
+    RenderOptions options;
+    options.aovs = true;
+    for (int mode = 0; mode < 4; ++mode) {
+      scene.objects[0].parameters = {"Mode=" + std::to_string(mode)};
+      results.push_back(render(scene, options));
+    }
+    std::vector<Pixel> out;
+    const image::Image& depth = results[0].depth;
+    for (int y = 0; y < depth.height; ++y)
+      for (int x = 0; x < depth.width; ++x) {
+        if (depth.at(x, y) <= 0.0f) continue;
+        Pixel p;
+        for (int m = 0; m < 4; ++m)
+          for (int c = 0; c < 3; ++c) p.mode[m][static_cast<std::size_t>(c)] = results[static_cast<std::size_t>(m)].albedo.at(x, y, c);
+        p.normal = vec3(results[0].normal.at(x, y, 0), results[0].normal.at(x, y, 1), results[0].normal.at(x, y, 2));
+        out.push_back(p);
+      }
+    return out;
+  }
+
+  fs::path dir_;
+  std::string texture_;
+};
+
+TEST_F(CurvatureInputs, SphereIsOneOverRadiusEverywhere) {
+  Shape sphere;
+  sphere.radius = 2.0f;
+  const auto seen = pixels(scene_of(sphere));
+  ASSERT_GT(seen.size(), 500u);
+  for (const Pixel& p : seen) {
+    EXPECT_NEAR(p.mode[0][0], 0.5f, 0.005f);
+    EXPECT_NEAR(p.mode[0][1], 0.25f, 0.0025f);
+    EXPECT_NEAR(p.mode[0][2], 0.5f, 0.005f);
+    EXPECT_NEAR(p.mode[1][0], 0.5f, 0.005f);
+  }
+}
+
+TEST_F(CurvatureInputs, TorusFollowsTheClosedFormAroundTheTube) {
+  Shape torus;
+  torus.kind = Shape::Kind::Torus;
+  torus.radius = 1.0f;
+  torus.minor_radius = 0.3f;
+  const auto seen = pixels(scene_of(torus));
+  ASSERT_GT(seen.size(), 300u);
+  for (const Pixel& p : seen) {
+    const Vec3f at = vec3(p.mode[3][0], p.mode[3][1], p.mode[3][2]);
+    const float cos_v = (std::hypot(at[0], at[2]) - 1.0f) / 0.3f;
+    const float k_tube = 1.0f / 0.3f, k_ring = cos_v / (1.0f + 0.3f * cos_v);
+    EXPECT_NEAR(p.mode[0][0], 0.5f * (k_tube + k_ring), 0.01f * k_tube);
+    EXPECT_NEAR(p.mode[0][1], k_tube * k_ring, 0.01f * k_tube * k_tube / 3.0f);
+    EXPECT_NEAR(p.mode[0][2], k_tube, 0.01f * k_tube);
+    EXPECT_NEAR(p.mode[1][0], k_ring, 0.01f * k_tube);
+  }
+}
+
+TEST_F(CurvatureInputs, CylinderBendsAroundItsAxis) {
+  Shape cylinder;
+  cylinder.kind = Shape::Kind::Cylinder;
+  cylinder.radius = 0.8f;
+  int side = 0;
+  for (const Pixel& p : pixels(scene_of(cylinder))) {
+    if (std::abs(p.normal[1]) > 0.5f) {  // a cap: flat
+      EXPECT_EQ(p.mode[0][0], 0.0f);
+      continue;
+    }
+    ++side;
+    EXPECT_NEAR(p.mode[0][2], 1.0f / 0.8f, 0.01f / 0.8f);
+    EXPECT_NEAR(p.mode[1][0], 0.0f, 1e-6f);
+    const Vec3f d = vec3(p.mode[2][0], p.mode[2][1], p.mode[2][2]);
+    const Vec3f radial = normalize(vec3(p.mode[3][0], 0.0f, p.mode[3][2]));
+    EXPECT_NEAR(d[1], 0.0f, 1e-5f) << "k1's direction is around the axis";
+    EXPECT_NEAR(dot(d, radial), 0.0f, 1e-5f);
+    EXPECT_NEAR(length(d), 1.0f, 1e-5f);
+  }
+  EXPECT_GT(side, 200);
+}
+
+TEST_F(CurvatureInputs, LatheTakesItsCurvatureFromItsProfile) {
+  // A sphere of radius 1.5 as a lathe: a semicircle from the south pole up the outside.
+  Shape lathe;
+  lathe.kind = Shape::Kind::Lathe;
+  for (int i = 0; i <= 200; ++i) {
+    const float a = std::numbers::pi_v<float> * (static_cast<float>(i) / 200.0f - 0.5f);
+    lathe.profile.push_back(Vec2f{{1.5f * std::cos(a), 1.5f * std::sin(a)}});
+  }
+  lathe.profile.front()[0] = lathe.profile.back()[0] = 0.0f;
+  const auto seen = pixels(scene_of(lathe));
+  ASSERT_GT(seen.size(), 500u);
+  for (const Pixel& p : seen) {
+    EXPECT_NEAR(p.mode[0][0], 1.0f / 1.5f, 0.01f / 1.5f);
+    EXPECT_NEAR(p.mode[0][1], 1.0f / 2.25f, 0.01f / 2.25f);
+  }
+}
+
+TEST_F(CurvatureInputs, AFineIcosphereMeshIsWithinFivePercent) {
+  const mesh::TriangleMesh sphere = surface::testing::icosphere(4, 1.5f);
+  const fs::path obj = dir_ / "icosphere.obj";
+  {
+    std::ofstream out(obj);
+    for (const Vec3f& v : sphere.positions) out << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
+    for (const auto& t : sphere.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  Shape mesh;
+  mesh.kind = Shape::Kind::Mesh;
+  mesh.mesh_path = obj.string();
+  const auto seen = pixels(scene_of(mesh));
+  ASSERT_GT(seen.size(), 300u);
+  for (const Pixel& p : seen) {
+    EXPECT_NEAR(p.mode[0][0], 1.0f / 1.5f, 0.05f / 1.5f);
+    EXPECT_NEAR(p.mode[0][1], 1.0f / 2.25f, 0.05f / 2.25f);
+  }
+}
+
+TEST_F(CurvatureInputs, AnInputOfTheWrongTypeIsAnErrorSayingWhich) {
+  std::ofstream(texture_) << "in float principal;\nvoid main() { gl_FragColor = vec4(principal); }\n";
+  Shape sphere;
+  try {
+    render(scene_of(sphere));
+    ADD_FAILURE() << "rendered";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("'principal' is a vec2, (k1, k2)"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace proctex::render

@@ -1,0 +1,90 @@
+#include "proctex/render/detail/geometry_inputs.h"
+
+#include <cmath>
+
+#include "proctex/base/transform.h"
+
+namespace proctex::render::detail {
+
+namespace {
+
+// The unit direction around the y axis at p, or +x on the axis.
+Vec3f around_y(const Vec3f& p) {
+  const float ring = std::hypot(p[0], p[2]);
+  return ring > 1e-12f ? vec3(-p[2] / ring, 0.0f, p[0] / ring) : vec3(1.0f, 0.0f, 0.0f);
+}
+
+surface::Curvature principal(float k1, float k2, const Vec3f& direction) {
+  surface::Curvature c;
+  c.k1 = k1;
+  c.k2 = k2;
+  c.mean = 0.5f * (k1 + k2);
+  c.gaussian = k1 * k2;
+  c.direction = direction;
+  return c;
+}
+
+}  // namespace
+
+std::optional<GeometryInput> geometry_input(std::string_view binding) {
+  if (binding == "curvature") return GeometryInput::Mean;
+  if (binding == "gaussian_curvature") return GeometryInput::Gaussian;
+  if (binding == "principal.x") return GeometryInput::K1;
+  if (binding == "principal.y") return GeometryInput::K2;
+  if (binding == "principal_dir.x") return GeometryInput::DirectionX;
+  if (binding == "principal_dir.y") return GeometryInput::DirectionY;
+  if (binding == "principal_dir.z") return GeometryInput::DirectionZ;
+  return std::nullopt;
+}
+
+std::string geometry_input_error(std::string_view binding) {
+  const std::string_view base = binding.substr(0, binding.find('.'));
+  const bool component = base.size() != binding.size();
+  if ((base == "curvature" || base == "gaussian_curvature") && component)
+    return "'" + std::string(base) + "' is a float (in float " + std::string(base) + ";)";
+  if (base == "principal" && (!component || binding.back() == 'z' || binding.back() == 'w'))
+    return "'principal' is a vec2, (k1, k2) (in vec2 principal;)";
+  if (base == "principal_dir" && (!component || binding.back() == 'w'))
+    return "'principal_dir' is a vec3, k1's direction (in vec3 principal_dir;)";
+  return "";
+}
+
+float geometry_value(GeometryInput input, const surface::Curvature& c) {
+  switch (input) {
+    case GeometryInput::Mean: return c.mean;
+    case GeometryInput::Gaussian: return c.gaussian;
+    case GeometryInput::K1: return c.k1;
+    case GeometryInput::K2: return c.k2;
+    case GeometryInput::DirectionX: return c.direction[0];
+    case GeometryInput::DirectionY: return c.direction[1];
+    case GeometryInput::DirectionZ: return c.direction[2];
+  }
+  return 0.0f;
+}
+
+surface::Curvature shape_curvature(const Shape& shape, const Vec3f& p, const Vec3f& n) {
+  switch (shape.kind) {
+    case Shape::Kind::Sphere: {
+      const float k = 1.0f / shape.radius;
+      return principal(k, k, around_y(p));
+    }
+    case Shape::Kind::Cylinder:
+      // The side bends by 1/r around the axis; the caps are flat.
+      if (std::abs(n[1]) < 0.5f) return principal(1.0f / shape.radius, 0.0f, around_y(p));
+      return principal(0.0f, 0.0f, vec3(1.0f, 0.0f, 0.0f));
+    case Shape::Kind::Torus: {
+      // Around the tube by 1/r; around the y axis by cos(v) / (R + r cos(v)), v the angle
+      // around the tube from the outer equator (cos(v) is the normal's outward part).
+      const Vec3f ring = around_y(p), outward = vec3(ring[2], 0.0f, -ring[0]);
+      const float cos_v = dot(n, outward);
+      const float k_tube = 1.0f / shape.minor_radius;
+      const float k_ring = cos_v / (shape.radius + shape.minor_radius * cos_v);
+      return principal(k_tube, k_ring, normalize(cross(ring, n)));
+    }
+    default:
+      // Boxes and planes are flat: any direction; the one around the y axis for steadiness.
+      return principal(0.0f, 0.0f, std::abs(n[1]) > 0.5f ? vec3(1.0f, 0.0f, 0.0f) : around_y(p));
+  }
+}
+
+}  // namespace proctex::render::detail

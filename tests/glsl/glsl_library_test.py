@@ -26,6 +26,9 @@ TARGETS = ["webgl2", "glsl330", "shadertoy"]
 EXPECTED_REFUSALS = {
     "rd_spots.ptl": "surface field",
     "surface_colour.ptl": "surface field",
+    # Curvature inputs: proctex render computes them from the surface.
+    "crevice_moss.ptl": "surface field 'curvature'",
+    "principal_streaks.ptl": "surface field 'principal_dir'",
 }
 SIZE = 64
 # Images the library's image textures are shown with, on the CPU (--set) and the GPU alike.

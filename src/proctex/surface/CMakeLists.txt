@@ -15,12 +15,13 @@ add_library(proctex_surface
   hierarchy.cpp
   direction_field.cpp
   sweep.cpp
-  curvature.cpp)
+  curvature.cpp
+  geodesic.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
-target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options PRIVATE Eigen3::Eigen)
 
 if(PROCTEX_BUILD_TESTS)
-  find_package(Eigen3 REQUIRED NO_MODULE)
   proctex_add_test(NAME surface_test HAS_SLOW
     SOURCES surface_mesh_test.cpp
       relax_test.cpp
@@ -33,6 +34,7 @@ if(PROCTEX_BUILD_TESTS)
       direction_field_test.cpp
       sweep_test.cpp
       curvature_test.cpp
+      geodesic_test.cpp
     LIBS proctex::surface Eigen3::Eigen)
   target_compile_definitions(surface_test PRIVATE PROCTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -39,6 +39,7 @@ struct RenderArgs {
   int frame = 0;
   std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
   float curvature_scale = 0.0f;
+  std::vector<std::string> geodesic_from;  // X,Y,Z each
 };
 
 std::string lower_extension(const std::filesystem::path& p) {
@@ -54,6 +55,10 @@ render::Scene texture_scene(const RenderArgs& a) {
   if (a.curvature_scale < 0.0f || !std::isfinite(a.curvature_scale))
     throw UserError("--curvature-scale: expected a distance >= 0, got " + std::to_string(a.curvature_scale));
   scene.objects[0].curvature_scale = a.curvature_scale;
+  for (const std::string& text : a.geodesic_from) {
+    const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
+    scene.objects[0].geodesic_sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
+  }
   return scene;
 }
 
@@ -110,7 +115,7 @@ void run_render(const RenderArgs& a) {
   const image::WriteOptions write = render_write_options(a, !aovs.empty());
   render::Scene scene;
   if (lower_extension(a.input) == ".toml") {
-    if (!a.settings.empty() || a.object_given || !a.fields.empty() || a.curvature_scale != 0.0f)
+    if (!a.settings.empty() || a.object_given || !a.fields.empty() || a.curvature_scale != 0.0f || !a.geodesic_from.empty())
       throw UserError(a.input + ": --object, --set and --field apply to a texture; a scene file sets its "
                                 "objects, their parameters and fields itself");
     scene = render::load_scene(a.input);
@@ -216,6 +221,9 @@ void add_render_command(CLI::App& app) {
                   "CELLS.ply:a,b,c or CELLS.ply:color (the points of proctex synth --mesh)");
   cmd->add_option("--curvature-scale", a->curvature_scale,
                   "DISTANCE: meshes' curvature inputs averaged over this radius, in the file's units (0: each vertex's ring)");
+  cmd->add_option("--geodesic-from", a->geodesic_from,
+                  "X,Y,Z: a source of the texture's `in float geodesic;` (repeatable; a mesh's in its file's coordinates)")
+      ->allow_extra_args(false);
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");
   cmd->add_option("--exposure", a->exposure, "stops: the PNG's colours times 2^STOPS (default 0)");

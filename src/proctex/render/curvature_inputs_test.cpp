@@ -178,6 +178,102 @@ TEST_F(CurvatureInputs, AFineIcosphereMeshIsWithinFivePercent) {
   }
 }
 
+// The geodesic texture: (geodesic, P.x, P.y), with P.z through a second render.
+const char* const kGeodesic = R"(in float geodesic;
+varying vec3 P;
+uniform int Mode = 0;
+void main() { gl_FragColor = vec4(Mode == 0 ? vec3(geodesic, P.xy) : vec3(P.z, 0.0, 0.0), 1.0); }
+)";
+
+// Per pixel that sees the object: the distance and the point.
+std::vector<std::pair<float, Vec3f>> geodesic_pixels(Scene scene) {
+  RenderOptions options;
+  options.aovs = true;
+  scene.objects[0].parameters = {"Mode=0"};
+  const RenderResult a = render(scene, options);
+  scene.objects[0].parameters = {"Mode=1"};
+  const RenderResult b = render(scene, options);
+  std::vector<std::pair<float, Vec3f>> out;
+  for (int y = 0; y < a.depth.height; ++y)
+    for (int x = 0; x < a.depth.width; ++x)
+      if (a.depth.at(x, y) > 0.0f)
+        out.push_back({a.albedo.at(x, y, 0), vec3(a.albedo.at(x, y, 1), a.albedo.at(x, y, 2), b.albedo.at(x, y, 0))});
+  return out;
+}
+
+TEST_F(CurvatureInputs, GeodesicIsTheGreatCircleDistanceOnASphereAndOnItsMesh) {
+  std::ofstream(texture_) << kGeodesic;
+  const float r = 1.5f;
+  const Vec3f source = normalize(vec3(0.3f, 1.0f, -0.6f)) * r;
+  auto great_circle = [&](const Vec3f& p) {
+    return r * std::atan2(length(cross(normalize(p), normalize(source))), dot(normalize(p), normalize(source)));
+  };
+  Shape sphere;
+  sphere.radius = r;
+  Scene analytic = scene_of(sphere);
+  analytic.objects[0].geodesic_sources = {source};
+  const auto exact = geodesic_pixels(analytic);
+  ASSERT_GT(exact.size(), 500u);
+  for (const auto& [d, p] : exact) EXPECT_NEAR(d, great_circle(p), 1e-4f);
+  // The heat method on a 20480-face icosphere mesh: within 2% of the half circumference.
+  const mesh::TriangleMesh ico = surface::testing::icosphere(5, r);
+  const fs::path obj = dir_ / "sphere.obj";
+  {
+    std::ofstream out(obj);
+    for (const Vec3f& v : ico.positions) out << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
+    for (const auto& t : ico.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  Shape mesh;
+  mesh.kind = Shape::Kind::Mesh;
+  mesh.mesh_path = obj.string();
+  Scene meshed = scene_of(mesh);
+  meshed.objects[0].geodesic_sources = {source};
+  const auto estimated = geodesic_pixels(meshed);
+  ASSERT_GT(estimated.size(), 500u);
+  for (const auto& [d, p] : estimated) EXPECT_NEAR(d, great_circle(p), 0.02f * std::numbers::pi_v<float> * r);
+}
+
+TEST_F(CurvatureInputs, GeodesicOnAPlaneIsStraightAndACylinderIsMeasuredOnItsTessellation) {
+  std::ofstream(texture_) << kGeodesic;
+  Shape plane;
+  plane.kind = Shape::Kind::Plane;
+  plane.plane_size = 2.0f;
+  Scene flat = scene_of(plane);
+  flat.objects[0].geodesic_sources = {vec3(0.5f, 0.3f, -0.4f), vec3(-1.0f, 0.0f, 1.0f)};  // y is dropped
+  for (const auto& [d, p] : geodesic_pixels(flat))
+    EXPECT_NEAR(d, std::min(std::hypot(p[0] - 0.5f, p[2] + 0.4f), std::hypot(p[0] + 1.0f, p[2] - 1.0f)), 1e-4f);
+  // A cylinder's side unrolls: from a point on it, the distance along the side is the plane's.
+  Shape cylinder;
+  cylinder.kind = Shape::Kind::Cylinder;
+  cylinder.radius = 0.8f;
+  cylinder.height = 2.0f;
+  Scene tube = scene_of(cylinder);
+  tube.objects[0].geodesic_sources = {vec3(0.0f, 0.2f, -0.8f)};  // facing the camera
+  int side = 0;
+  for (const auto& [d, p] : geodesic_pixels(tube)) {
+    // Away from the caps and the rims: the tessellation's side and caps are separate pieces
+    // there, and the heat method is a few percent short next to a boundary.
+    if (std::abs(p[1]) > 0.7f) continue;
+    const float around = 0.8f * std::abs(std::atan2(p[0], -p[2]));
+    const float exact = std::hypot(around, p[1] - 0.2f);
+    ++side;
+    EXPECT_NEAR(d, exact, 0.03f) << "at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  }
+  EXPECT_GT(side, 100);
+}
+
+TEST_F(CurvatureInputs, GeodesicWithoutSourcesIsAnErrorSayingHowToGiveThem) {
+  std::ofstream(texture_) << kGeodesic;
+  Shape sphere;
+  try {
+    render(scene_of(sphere));
+    ADD_FAILURE() << "rendered";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("no sources for it (give --geodesic-from X,Y,Z or geodesic_from"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(CurvatureInputs, AnInputOfTheWrongTypeIsAnErrorSayingWhich) {
   std::ofstream(texture_) << "in float principal;\nvoid main() { gl_FragColor = vec4(principal); }\n";
   Shape sphere;

@@ -84,6 +84,9 @@ struct Object {
   // Meshes: the radius over which the curvature inputs are averaged (surface/curvature.h), in the
   // mesh file's units; 0: each vertex's own ring.
   float curvature_scale = 0.0f;
+  // Where the texture's `in float geodesic;` is 0: points on (or near) the surface, in object
+  // space (a fitted mesh's: in the file's coordinates).
+  std::vector<Vec3f> geodesic_sources;
 };
 
 struct Background {

@@ -74,7 +74,7 @@ constexpr std::string_view kLightKeys[] = {"type",  "position",  "direction",
 constexpr std::string_view kObjectKeys[] = {
     "name", "shape",     "radius", "minor_radius", "height",  "half_size",  "size",     "axis",
     "profile", "file", "translate", "rotate", "scale", "texture", "parameters", "textures", "material",
-    "deform", "fields", "curvature_scale"};
+    "deform", "fields", "curvature_scale", "geodesic_from"};
 constexpr std::string_view kMaterialKeys[] = {
     "diffuse", "specular", "roughness", "reflectivity", "transmission", "ior", "color"};
 constexpr std::string_view kDeformKeys[] = {"type", "amount"};
@@ -493,6 +493,13 @@ class SceneReader {
       object.fields = read_fields(read_table(*node, prefix + ".fields"), prefix + ".fields");
     }
     read_optional(table, prefix, "curvature_scale", object.curvature_scale, kNonNegative);
+    if (const toml::node* node = table.get("geodesic_from")) {
+      const std::string key = prefix + ".geodesic_from";
+      const toml::array* points = node->as_array();
+      if (!points || points->empty() || points->size() > 10000)
+        fail(*node, key, "expected an array of points [[x, y, z], ...], 1 to 10000 of them");
+      for (std::size_t i = 0; i < points->size(); ++i) object.geodesic_sources.push_back(read_vec3((*points)[i], index_key(key, i)));
+    }
     return object;
   }
 

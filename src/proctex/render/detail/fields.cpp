@@ -2,8 +2,37 @@
 
 #include "proctex/base/error.h"
 #include "proctex/render/lathe.h"
+#include "proctex/render/tessellate.h"
+#include "proctex/surface/geodesic.h"
 
 namespace proctex::render::detail {
+
+namespace {
+
+// The geodesic distance from the object's sources: closed forms on spheres and planes, the heat
+// method on triangles, and on other shapes on their tessellation, looked up by position.
+void prepare_geodesic(PreparedObject& object, const Object& source, const std::string& owner) {
+  if (source.geodesic_sources.empty())
+    throw UserError(owner + ": the texture reads the geodesic distance, but the object has no sources for it "
+                            "(give --geodesic-from X,Y,Z or geodesic_from = [[x, y, z]])");
+  for (const Vec3f& s : source.geodesic_sources) object.geodesic_sources.push_back(s * object.fit_scale + object.fit_offset);
+  if (object.triangles) {
+    object.vertex_geodesic = surface::geodesic_distance(object.mesh, object.geodesic_sources);
+    if (object.vertex_geodesic.empty()) throw UserError(owner + ": the mesh has no faces to measure a geodesic distance on");
+    return;
+  }
+  if (shape_geodesic(source.shape, vec3(0.0f, 0.0f, 0.0f), object.geodesic_sources)) return;
+  mesh::TriangleMesh tessellated = tessellate(source.shape, 192);
+  std::vector<float> distance = surface::geodesic_distance(tessellated, object.geodesic_sources);
+  double edges = 0.0;
+  for (const auto& t : tessellated.triangles) edges += length(tessellated.positions[t[1]] - tessellated.positions[t[0]]);
+  const float spacing = static_cast<float>(edges / static_cast<double>(std::max<std::size_t>(1, tessellated.triangles.size())));
+  object.geodesic_samples = std::make_shared<const surface::CellSamples>(
+      std::move(tessellated.positions), std::move(tessellated.normals), std::vector<std::string>{"geodesic"},
+      std::vector<std::vector<float>>{std::move(distance)}, spacing);
+}
+
+}  // namespace
 
 void prepare_fields(PreparedObject& object, const Object& source, const std::string& owner) {
   std::vector<std::string> inputs;
@@ -14,13 +43,18 @@ void prepare_fields(PreparedObject& object, const Object& source, const std::str
       if (const auto geometry = geometry_input(binding)) object.geometry_inputs.emplace_back(binding, *geometry);
       else inputs.push_back(binding);
     }
-  if (object.needs_curvature() && object.triangles && !object.projected_torus) {
+  for (const auto& [binding, input] : object.geometry_inputs) {
+    object.needs_curvature = object.needs_curvature || is_curvature(input);
+    object.needs_geodesic = object.needs_geodesic || !is_curvature(input);
+  }
+  if (object.needs_curvature && object.triangles && !object.projected_torus) {
     const Shape& shape = source.shape;
     if (shape.kind == Shape::Kind::Lathe && object.rest.empty())
       object.vertex_curvature = lathe_curvature(shape.profile.empty() ? vase_profile() : shape.profile, kLatheSegments);
     else  // meshes in their file's units (the scale is), deformed shapes as deformed
       object.vertex_curvature = surface::vertex_curvature(object.mesh, {.scale = source.curvature_scale * object.fit_scale});
   }
+  if (object.needs_geodesic) prepare_geodesic(object, source, owner);
   object.fields = surface::load_fields(source.fields, inputs, object.fit_scale, object.fit_offset);
   const std::string missing = surface::missing_field(object.fields, inputs);
   if (!missing.empty())
@@ -31,13 +65,13 @@ void prepare_fields(PreparedObject& object, const Object& source, const std::str
 
 void sample_fields(const PreparedObject& object, std::size_t m, const float* const P[3],
                    const float* const N[3], std::vector<float>& planes, std::vector<vm::FieldInput>& table,
-                   const surface::Curvature* curvature) {
+                   const SurfaceGeometry* geometry) {
   planes.resize((object.fields.size() + object.geometry_inputs.size()) * m);
   table.clear();
   for (std::size_t g = 0; g < object.geometry_inputs.size(); ++g) {
     float* out = planes.data() + (object.fields.size() + g) * m;
     const GeometryInput input = object.geometry_inputs[g].second;
-    for (std::size_t s = 0; s < m; ++s) out[s] = geometry_value(input, curvature[s]);
+    for (std::size_t s = 0; s < m; ++s) out[s] = geometry_value(input, geometry[s]);
     table.push_back({object.geometry_inputs[g].first, out});
   }
   for (std::size_t f = 0; f < object.fields.size(); ++f) {

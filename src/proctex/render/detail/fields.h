@@ -17,9 +17,9 @@ void prepare_fields(PreparedObject& object, const Object& source, const std::str
 
 // One plane of m values per field of the object, at the points P with normals N (object space),
 // in `planes` (resized), and the batch's field table pointing at them; the geometry inputs from
-// `curvature` (m values; read only when the object has geometry inputs).
+// `geometry` (m values; read only when the object has geometry inputs).
 void sample_fields(const PreparedObject& object, std::size_t m, const float* const P[3],
                    const float* const N[3], std::vector<float>& planes, std::vector<vm::FieldInput>& table,
-                   const surface::Curvature* curvature);
+                   const SurfaceGeometry* geometry);
 
 }  // namespace proctex::render::detail

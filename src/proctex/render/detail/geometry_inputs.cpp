@@ -1,6 +1,8 @@
 #include "proctex/render/detail/geometry_inputs.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "proctex/base/transform.h"
 
@@ -34,13 +36,14 @@ std::optional<GeometryInput> geometry_input(std::string_view binding) {
   if (binding == "principal_dir.x") return GeometryInput::DirectionX;
   if (binding == "principal_dir.y") return GeometryInput::DirectionY;
   if (binding == "principal_dir.z") return GeometryInput::DirectionZ;
+  if (binding == "geodesic") return GeometryInput::Geodesic;
   return std::nullopt;
 }
 
 std::string geometry_input_error(std::string_view binding) {
   const std::string_view base = binding.substr(0, binding.find('.'));
   const bool component = base.size() != binding.size();
-  if ((base == "curvature" || base == "gaussian_curvature") && component)
+  if ((base == "curvature" || base == "gaussian_curvature" || base == "geodesic") && component)
     return "'" + std::string(base) + "' is a float (in float " + std::string(base) + ";)";
   if (base == "principal" && (!component || binding.back() == 'z' || binding.back() == 'w'))
     return "'principal' is a vec2, (k1, k2) (in vec2 principal;)";
@@ -49,8 +52,12 @@ std::string geometry_input_error(std::string_view binding) {
   return "";
 }
 
-float geometry_value(GeometryInput input, const surface::Curvature& c) {
+bool is_curvature(GeometryInput input) { return input != GeometryInput::Geodesic; }
+
+float geometry_value(GeometryInput input, const SurfaceGeometry& g) {
+  const surface::Curvature& c = g.curvature;
   switch (input) {
+    case GeometryInput::Geodesic: return g.geodesic;
     case GeometryInput::Mean: return c.mean;
     case GeometryInput::Gaussian: return c.gaussian;
     case GeometryInput::K1: return c.k1;
@@ -85,6 +92,32 @@ surface::Curvature shape_curvature(const Shape& shape, const Vec3f& p, const Vec
       // Boxes and planes are flat: any direction; the one around the y axis for steadiness.
       return principal(0.0f, 0.0f, std::abs(n[1]) > 0.5f ? vec3(1.0f, 0.0f, 0.0f) : around_y(p));
   }
+}
+
+std::optional<float> shape_geodesic(const Shape& shape, const Vec3f& p, const std::vector<Vec3f>& sources) {
+  if (shape.kind == Shape::Kind::Sphere) {
+    const Vec3f a = normalize(p);
+    float best = std::numeric_limits<float>::infinity();
+    for (const Vec3f& s : sources) {
+      const float l = length(s);
+      const Vec3f b = l > 0.0f ? s * (1.0f / l) : vec3(0.0f, 1.0f, 0.0f);
+      // The angle by atan2 of the cross and dot products: exact near 0, where acos is not.
+      best = std::min(best, shape.radius * std::atan2(length(cross(a, b)), dot(a, b)));
+    }
+    return best;
+  }
+  if (shape.kind == Shape::Kind::Plane) {
+    const int axis = shape.plane_axis;
+    float best = std::numeric_limits<float>::infinity();
+    for (Vec3f s : sources) {
+      s[axis] = 0.0f;
+      Vec3f q = p;
+      q[axis] = 0.0f;
+      best = std::min(best, length(q - s));
+    }
+    return best;
+  }
+  return std::nullopt;
 }
 
 }  // namespace proctex::render::detail

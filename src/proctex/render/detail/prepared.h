@@ -12,6 +12,7 @@
 #include "proctex/mesh/mesh.h"
 #include "proctex/render/detail/geometry_inputs.h"
 #include "proctex/render/scene.h"
+#include "proctex/surface/field.h"
 #include "proctex/surface/field_files.h"
 #include "proctex/texture/conventions.h"
 #include "proctex/texture/texture.h"
@@ -50,11 +51,16 @@ struct PreparedObject {
   float fit_scale = 1.0f;
   Vec3f fit_offset{};
   std::vector<surface::BoundField> fields;  // one per field input of the texture from files
-  // The texture's inputs computed from the surface (geometry_inputs.h), by binding name, and for
-  // triangles the curvature at each vertex (none for the projected torus, which is analytic).
+  // The texture's inputs computed from the surface (geometry_inputs.h), by binding name; for
+  // triangles the curvature at each vertex (none for the projected torus, which is analytic) and
+  // the geodesic distance at each vertex (the projected torus's too); for cylinders and boxes
+  // the distance on their tessellation, looked up by position.
   std::vector<std::pair<std::string, GeometryInput>> geometry_inputs;
+  bool needs_curvature = false, needs_geodesic = false;
   std::vector<surface::Curvature> vertex_curvature;
-  bool needs_curvature() const { return !geometry_inputs.empty(); }
+  std::vector<float> vertex_geodesic;
+  std::shared_ptr<const surface::CellSamples> geodesic_samples;
+  std::vector<Vec3f> geodesic_sources;  // object space
 };
 
 struct PreparedScene {

@@ -63,7 +63,7 @@ struct ObjectHit {
   Vec3f p, n;
   Vec2f uv;
   Vec4f color;  // the mesh's vertex colour, when the texture reads it
-  surface::Curvature curvature;  // when the texture reads it (geometry_inputs.h)
+  SurfaceGeometry geometry;  // when the texture reads it (geometry_inputs.h)
 };
 
 // Bump mapping from a height h on the surface (Mikkelsen 2010, "Bump mapping unparametrized
@@ -100,6 +100,15 @@ Vec3f world_normal(const PreparedObject& o, const Vec3f& n) {
                         m[0][2] * n[0] + m[1][2] * n[1] + m[2][2] * n[2]));
 }
 
+// The geodesic distance at a triangle hit, from its corners'; -1 where a corner is unreached.
+float interpolate_geodesic(const PreparedObject& o, const RTCRayHit& r) {
+  const auto& tri = o.mesh.triangles[r.hit.primID];
+  const float b1 = r.hit.u, b2 = r.hit.v, b0 = 1.0f - b1 - b2;
+  const auto& d = o.vertex_geodesic;
+  if (d[tri[0]] < 0.0f || d[tri[1]] < 0.0f || d[tri[2]] < 0.0f) return -1.0f;
+  return d[tri[0]] * b0 + d[tri[1]] * b1 + d[tri[2]] * b2;
+}
+
 ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
   ObjectHit h;
   const Vec3f origin = o.identity ? ray_origin(r) : o.to_object.point(ray_origin(r));
@@ -108,7 +117,10 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
     h.p = origin + dir * r.ray.tfar;
     h.n = normalize(vec3(r.hit.Ng_x, r.hit.Ng_y, r.hit.Ng_z));
     h.uv = Vec2f{{r.hit.u, r.hit.v}};
-    if (o.needs_curvature()) h.curvature = shape_curvature(o.source->shape, h.p, h.n);
+    if (o.needs_curvature) h.geometry.curvature = shape_curvature(o.source->shape, h.p, h.n);
+    if (o.needs_geodesic) {
+      if (!o.geodesic_samples) h.geometry.geodesic = *shape_geodesic(o.source->shape, h.p, o.geodesic_sources);
+    }
     return h;
   }
   if (o.projected_torus) {
@@ -128,7 +140,8 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
       h.uv = Vec2f{{around < 0.0f ? around / kTwoPi + 1.0f : around / kTwoPi,
                     tube < 0.0f ? tube / kTwoPi + 1.0f : tube / kTwoPi}};
     }
-    if (o.needs_curvature()) h.curvature = shape_curvature(shape, h.p, h.n);
+    if (o.needs_curvature) h.geometry.curvature = shape_curvature(shape, h.p, h.n);
+    if (o.needs_geodesic) h.geometry.geodesic = interpolate_geodesic(o, r);
     return h;
   }
   const auto& tri = o.mesh.triangles[r.hit.primID];
@@ -155,8 +168,9 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
   }
   if (!o.vertex_curvature.empty()) {
     const auto& k = o.vertex_curvature;
-    h.curvature = surface::interpolate_curvature(k[tri[0]], k[tri[1]], k[tri[2]], b0, b1, b2, h.n);
+    h.geometry.curvature = surface::interpolate_curvature(k[tri[0]], k[tri[1]], k[tri[2]], b0, b1, b2, h.n);
   }
+  if (o.needs_geodesic) h.geometry.geodesic = interpolate_geodesic(o, r);
   return h;
 }
 
@@ -357,11 +371,15 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
         for (int c = 0; c < 4; ++c) batch.Cd[c] = in.at(11 + c);
       thread_local std::vector<float> field_planes;
       thread_local std::vector<vm::FieldInput> field_table;
-      if (!object.fields.empty() || object.needs_curvature()) {
-        thread_local std::vector<surface::Curvature> curvature;
-        curvature.resize(object.needs_curvature() ? m : 0);
-        for (std::size_t s = 0; s < curvature.size(); ++s) curvature[s] = hits[s].curvature;
-        sample_fields(object, m, batch.P, batch.N, field_planes, field_table, curvature.data());
+      if (!object.fields.empty() || !object.geometry_inputs.empty()) {
+        thread_local std::vector<SurfaceGeometry> geometry;
+        geometry.resize(object.geometry_inputs.empty() ? 0 : m);
+        for (std::size_t s = 0; s < geometry.size(); ++s) {
+          geometry[s] = hits[s].geometry;
+          // Cylinders and boxes: the distance on their tessellation at the hit's point.
+          if (object.geodesic_samples) geometry[s].geodesic = object.geodesic_samples->sample(0, hits[s].p, &hits[s].n);
+        }
+        sample_fields(object, m, batch.P, batch.N, field_planes, field_table, geometry.data());
         batch.fields = field_table;
       }
       vm::OutputBatch out;

@@ -29,6 +29,8 @@ EXPECTED_REFUSALS = {
     # Curvature inputs: proctex render computes them from the surface.
     "crevice_moss.ptl": "surface field 'curvature'",
     "principal_streaks.ptl": "surface field 'principal_dir'",
+    "geodesic_rings.ptl": "surface field 'geodesic'",
+    "rust_spread.ptl": "surface field 'geodesic'",
 }
 SIZE = 64
 # Images the library's image textures are shown with, on the CPU (--set) and the GPU alike.

@@ -50,3 +50,6 @@ endif()
 add_executable(libnoise_slice commands/libnoise_slice.cpp)
 target_include_directories(libnoise_slice SYSTEM PRIVATE ${LIBNOISE_INCLUDE_DIR}/libnoise)
 target_link_libraries(libnoise_slice PRIVATE ${LIBNOISE_LIBRARY} proctex_options)
+
+add_executable(surface_inputs_bench surface_inputs_bench.cpp)
+target_link_libraries(surface_inputs_bench PRIVATE proctex::surface proctex::mesh proctex_options)

@@ -26,6 +26,7 @@ add_executable(proctex
   output_options.cpp
   cell_textures.cpp
   render_command.cpp
+  show_probe.cpp
   spectrum_command.cpp
   surface_command.cpp
   surface_figures.cpp

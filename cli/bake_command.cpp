@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/show_probe.h"
+#include "proctex/texture/trace.h"
 #include "cli/frame_options.h"
 #include "cli/field_options.h"
 #include "cli/noise_options.h"
@@ -46,6 +48,8 @@ struct BakeArgs {
   float time = 0.0f;
   int frame = 0;
   std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
+  std::string show;   // --show EXPR[@LINE]
+  bool trace = false;  // --points with --trace
   std::uint64_t max_iterations = 1'000'000;
 };
 
@@ -74,6 +78,18 @@ void print_points(const texture::Texture& texture, const vm::ParameterValues& pa
   std::vector<std::array<float, 3>> points(flat.size() / 3);
   for (std::size_t i = 0; i < points.size(); ++i)
     points[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
+  if (a.trace) {
+    if (points.empty()) throw UserError("--trace: give one point (x y z)");
+    std::ifstream source_file(a.path, std::ios::binary);
+    const std::string source((std::istreambuf_iterator<char>(source_file)), {});
+    texture::TraceOptions options;
+    options.time = a.time;
+    options.max_iterations = a.max_iterations;
+    std::printf("%s at (%g, %g, %g)%s:\n", a.path.c_str(), static_cast<double>(points[0][0]), static_cast<double>(points[0][1]),
+                static_cast<double>(points[0][2]), points.size() > 1 ? " (the first of the points given)" : "");
+    std::fputs(texture::format_trace(texture::trace_point(texture, parameters, source, points[0], options)).c_str(), stdout);
+    return;
+  }
   texture::PointOptions options;
   options.threads = a.threads;
   options.time = a.time;
@@ -140,19 +156,7 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
                  a.mesh.c_str(), atlas.overlapping_samples);
 }
 
-void run_bake(const BakeArgs& a) {
-  if (a.points.empty() && a.output.empty()) throw UserError("give -o OUTPUT or --points FILE");
-  if (!a.points.empty() && !a.output.empty())
-    throw UserError("--points prints values; it cannot be combined with -o");
-  if (!a.output.empty()) write_options(a.compression, a.output);  // checked before the work
-  const auto texture = load_texture(a.path);
-  const Size size = parse_size("--size", a.size);
-  vm::ParameterValues parameters(texture->executable());
-  texture::bind_conventions(parameters, frame_inputs(size.width, size.height, a.time, a.frame, a.mouse));
-  texture::apply_settings(parameters, a.settings);
-  if (!a.points.empty()) return print_points(*texture, parameters, a);
-
-  if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size);
+texture::BakeOptions plane_options(const BakeArgs& a, const Size& size) {
   const std::vector<float> region = parse_floats("--region", a.region, 4, 4);
   texture::BakeOptions options;
   options.width = size.width;
@@ -164,6 +168,33 @@ void run_bake(const BakeArgs& a) {
   options.time = a.time;
   options.max_iterations = a.max_iterations;
   options.reference = a.reference;
+  return options;
+}
+
+// --show: the plane's bake of a value inside the texture (show_probe.h).
+void run_show(const BakeArgs& a, const Size& size) {
+  if (a.output.empty()) throw UserError("--show writes an image: give -o OUTPUT");
+  if (!a.mesh.empty()) throw UserError("--show bakes the plane; it cannot be combined with --mesh yet");
+  ShowArgs show{a.path, a.show, a.output, a.settings, size.width, size.height, a.time, a.frame, a.mouse};
+  bake_show(show, plane_options(a, size));
+}
+
+void run_bake(const BakeArgs& a) {
+  if (a.points.empty() && a.output.empty()) throw UserError("give -o OUTPUT or --points FILE");
+  if (!a.points.empty() && !a.output.empty())
+    throw UserError("--points prints values; it cannot be combined with -o");
+  if (a.trace && a.points.empty()) throw UserError("--trace follows one point: give it with --points FILE (or - for stdin)");
+  if (!a.output.empty()) write_options(a.compression, a.output);  // checked before the work
+  const Size size = parse_size("--size", a.size);
+  if (!a.show.empty()) return run_show(a, size);
+  const auto texture = load_texture(a.path);
+  vm::ParameterValues parameters(texture->executable());
+  texture::bind_conventions(parameters, frame_inputs(size.width, size.height, a.time, a.frame, a.mouse));
+  texture::apply_settings(parameters, a.settings);
+  if (!a.points.empty()) return print_points(*texture, parameters, a);
+
+  if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size);
+  const texture::BakeOptions options = plane_options(a, size);
   const auto start = std::chrono::steady_clock::now();
   image::Image image = texture::bake(*texture, parameters, options);
   const double seconds =
@@ -219,6 +250,10 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
       ->excludes(points);
   add_compression_option(cmd, a.compression);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
+  cmd->add_flag("--trace", a.trace, "with --points: print each statement's value for the first point, by source line");
+  cmd->add_option("--show", a.show,
+                  "EXPR[@LINE]: bake a variable or expression of the texture instead of its colour, when main returns "
+                  "or at the end of LINE (scalars in false colour, vectors as RGB; EXR and NPY get the raw values)");
 }
 
 }  // namespace

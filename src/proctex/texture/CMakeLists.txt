@@ -10,6 +10,8 @@ add_library(proctex_texture
   tiled_texture_writer.cpp
   parameters.cpp
   points.cpp
+  probe.cpp
+  trace.cpp
   texture.cpp
   detail/atlas_mesh.cpp
   detail/uv_raster.cpp)

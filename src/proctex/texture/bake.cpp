@@ -1,5 +1,6 @@
 #include "proctex/texture/bake.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -54,10 +55,26 @@ struct QuadLayout {
 // One thread's buffers for a row of quads: the varying v, P.y and gl_FragCoord.y, and the outputs.
 struct QuadRow {
   std::vector<float> v, py, fy, r, g, b, a, opacity;
-  explicit QuadRow(std::size_t lanes) {
+  std::vector<std::vector<float>> named;  // bake_outputs: one plane per channel
+  QuadRow(std::size_t lanes, std::size_t named_channels) : named(named_channels, std::vector<float>(lanes, 0.0f)) {
     for (auto* plane : {&v, &py, &fy, &r, &g, &b, &a, &opacity}) plane->assign(lanes, 0.0f);
   }
 };
+
+// The channels of the named outputs, in order: each output's components.
+std::size_t channels_of(const Texture& texture, const std::vector<std::string>& names) {
+  std::size_t channels = 0;
+  for (const std::string& name : names) {
+    const auto& outputs = texture.program().outputs;
+    const auto found = std::find_if(outputs.begin(), outputs.end(), [&](const ir::Output& o) { return o.name == name; });
+    if (found == outputs.end()) throw UserError("the texture has no output '" + name + "'");
+    channels += found->regs.size();
+  }
+  return channels;
+}
+
+void bake_channels(const Texture& texture, const vm::ParameterValues& parameters, const BakeOptions& options,
+                   const std::vector<std::string>& names, image::Image& image);
 
 constexpr std::size_t kUnitsPerChunk = 8;
 
@@ -72,7 +89,24 @@ image::Image bake(const Texture& texture, const vm::ParameterValues& parameters,
 
 void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
                const BakeOptions& options, image::Image& image) {
+  bake_channels(texture, parameters, options, {}, image);
+}
+
+image::Image bake_outputs(const Texture& texture, const vm::ParameterValues& parameters, const BakeOptions& options,
+                          const std::vector<std::string>& names) {
+  image::Image image;
+  bake_channels(texture, parameters, options, names, image);
+  return image;
+}
+
+namespace {
+
+// The colour (no names) or the named outputs' channels, box-filtered over each pixel's samples.
+void bake_channels(const Texture& texture, const vm::ParameterValues& parameters, const BakeOptions& options,
+                   const std::vector<std::string>& names, image::Image& image) {
   check(options);
+  const std::size_t named = channels_of(texture, names);
+  const std::size_t channels = names.empty() ? 4 : named;
   const int n = options.spp;
   const std::size_t width = static_cast<std::size_t>(options.width);
   const std::size_t height = static_cast<std::size_t>(options.height);
@@ -84,8 +118,8 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
   const float x0 = options.region[0], y0 = options.region[1], x1 = options.region[2], y1 = options.region[3];
   const QuadLayout layout(sample_width, n, x0, x1);
   const std::size_t lanes = layout.lanes;
-  if (image.width != options.width || image.height != options.height || image.channels != 4)
-    image = image::Image(options.width, options.height, 4);
+  if (image.width != options.width || image.height != options.height || image.channels != static_cast<int>(channels))
+    image = image::Image(options.width, options.height, static_cast<int>(channels));
   const float weight = 1.0f / static_cast<float>(n * n);
 
   EvaluatorOptions evaluator_options;
@@ -97,7 +131,7 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
   // Chunks of several units: each chunk builds its own executor (registers, noise tables).
   parallel_for_chunks(units, kUnitsPerChunk, options.threads, [&](std::size_t begin, std::size_t end) {
     Evaluator evaluator(texture, parameters, evaluator_options);
-    QuadRow row(lanes);
+    QuadRow row(lanes, named);
     vm::ShadingBatch batch;
     batch.count = lanes;
     batch.quads = true;
@@ -109,12 +143,20 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
     batch.frag_coord[0] = layout.fx.data();
     batch.frag_coord[1] = row.fy.data();
     vm::OutputBatch out;
-    out.color[0] = row.r.data();
-    out.color[1] = row.g.data();
-    out.color[2] = row.b.data();
-    out.color[3] = row.a.data();
-    out.opacity = row.opacity.data();
-    std::vector<float> accumulator(2 * width * 4);
+    if (names.empty()) {
+      out.color[0] = row.r.data();
+      out.color[1] = row.g.data();
+      out.color[2] = row.b.data();
+      out.color[3] = row.a.data();
+      out.opacity = row.opacity.data();
+    }
+    for (std::size_t i = 0, c = 0; i < names.size(); ++i) {
+      vm::NamedOutput o{names[i], {}};
+      const std::size_t count = channels_of(texture, {names[i]});
+      for (std::size_t k = 0; k < count; ++k) o.planes.push_back(row.named[c++].data());
+      out.other.push_back(std::move(o));
+    }
+    std::vector<float> accumulator(2 * width * channels);
     for (std::size_t unit = begin; unit < end; ++unit) {
       std::fill(accumulator.begin(), accumulator.end(), 0.0f);
       for (std::size_t quad_row = 0; quad_row < static_cast<std::size_t>(n); ++quad_row) {
@@ -143,7 +185,11 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
           const std::size_t y = pixel_row[(lane >> 1) & 1];
           const std::uint32_t x = layout.column[lane];
           if (y > 1 || x == QuadLayout::kOutside) continue;
-          float* pixel = &accumulator[(y * width + x) * 4];
+          float* pixel = &accumulator[(y * width + x) * channels];
+          if (!names.empty()) {
+            for (std::size_t c = 0; c < channels; ++c) pixel[c] += row.named[c][lane] * weight;
+            continue;
+          }
           pixel[0] += row.r[lane] * weight;
           pixel[1] += row.g[lane] * weight;
           pixel[2] += row.b[lane] * weight;
@@ -151,9 +197,11 @@ void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
         }
       }
       for (std::size_t y = 0; y < 2 && unit * 2 + y < height; ++y)
-        std::copy_n(&accumulator[y * width * 4], width * 4, &image.pixels[(unit * 2 + y) * width * 4]);
+        std::copy_n(&accumulator[y * width * channels], width * channels, &image.pixels[(unit * 2 + y) * width * channels]);
     }
   });
 }
+
+}  // namespace
 
 }  // namespace proctex::texture

@@ -9,6 +9,8 @@
 // are the change to the next sample across and up, as on a GPU.
 #include <array>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "proctex/image/image.h"
 #include "proctex/texture/texture.h"
@@ -39,5 +41,11 @@ image::Image bake(const Texture& texture, const vm::ParameterValues& parameters,
 // image costs more to fault in, on some machines, than baking a simple texture into it).
 void bake_into(const Texture& texture, const vm::ParameterValues& parameters,
                const BakeOptions& options, image::Image& image);
+
+// The named outputs (`out float height;`, ...) instead of the colour: their components, in the
+// order named, as the image's channels, box-filtered as the colour is. UserError for a name the
+// texture does not output.
+image::Image bake_outputs(const Texture& texture, const vm::ParameterValues& parameters, const BakeOptions& options,
+                          const std::vector<std::string>& names);
 
 }  // namespace proctex::texture

@@ -236,6 +236,69 @@ expect_error 2 "wide.png: cannot read image: the image is 70000x4, too large to 
   || fail "maketx of an image too large to read whole: $(cat "$dir/maketx.txt")"
 "$proctex" bake "$dir/sampled.ptl" --size 8x8 --set image="$dir/wide_tx.exr" -o "$dir/wide.npy" 2>/dev/null || fail "bake with the wide tiled texture"
 
+# Debugging: --show bakes a variable as a texture that outputs it would; --trace lists the
+# statements one point runs through, with their values.
+marble="$examples/marble.ptl"
+"$proctex" bake "$marble" --size 16x16 -o "$dir/colour.npy" 2>/dev/null
+"$proctex" bake "$marble" --size 16x16 --show color -o "$dir/show_colour.npy" >"$dir/show.txt" 2>&1 || fail "--show color: $(cat "$dir/show.txt")"
+grep -q "^color: vec3 when main returns, x in \[" "$dir/show.txt" || fail "--show's summary: $(cat "$dir/show.txt")"
+sed 's/gl_FragColor = vec4(color, 1.0);/gl_FragColor = vec4(t, m, t, 1.0);/' "$marble" >"$dir/outputs_t.ptl"
+"$proctex" bake "$dir/outputs_t.ptl" --size 16x16 -o "$dir/t.npy" 2>/dev/null
+"$proctex" bake "$marble" --size 16x16 --show t -o "$dir/show_t.npy" >/dev/null 2>&1
+"$proctex" bake "$marble" --size 16x16 --show m@19 -o "$dir/show_m.npy" >/dev/null 2>&1
+/usr/bin/python3 - "$dir" <<'PY' || fail "--show differs from a texture that outputs the value"
+import sys, numpy as np
+d = sys.argv[1]
+colour, shown = np.load(d + "/colour.npy"), np.load(d + "/show_colour.npy")
+assert shown.shape == (16, 16, 3) and np.array_equal(shown, colour[..., :3]), "color"
+t = np.load(d + "/t.npy")
+assert np.array_equal(np.load(d + "/show_t.npy"), t[..., 0]), "t"  # one channel: (h, w)
+assert np.array_equal(np.load(d + "/show_m.npy"), t[..., 1]), "m@19"
+PY
+"$proctex" bake "$marble" --size 16x16 --show "t * 2.0" -o "$dir/show.png" >"$dir/show.txt" 2>&1 \
+  && grep -q "range \[.*false colour" "$dir/show.txt" || fail "--show of an expression to PNG: $(cat "$dir/show.txt")"
+expect_failure 1 "marble.ptl:18:56: error: 'nothere' was not declared" bake "$marble" --show nothere@18 -o "$dir/out/x.png"
+expect_error 2 "--show t@16: line 16 has no code" bake "$marble" --show t@16 -o "$dir/out/x.png"
+expect_error 2 "--show t@9: line 9 is not inside a function" bake "$marble" --show t@9 -o "$dir/out/x.png"
+expect_error 2 "--show t@99: the texture has only 25 lines" bake "$marble" --show t@99 -o "$dir/out/x.png"
+cat >"$dir/loop.ptl" <<'EOF2'
+varying vec3 P;
+uniform int Octaves = 3;
+void main() {
+  float sum = 0.0;
+  float amp = 0.5;
+  for (int i = 0; i < Octaves; i++) {
+    sum += amp * noise(P * float(i + 1));
+    amp *= 0.5;
+  }
+  vec3 c = vec3(sum);
+  if (sum > 0.0) {
+    c.r = 1.0;
+  } else {
+    c.g = 1.0;
+  }
+  gl_FragColor = vec4(c, 1.0);
+}
+EOF2
+echo "0.3 0.7 0.1" | "$proctex" bake "$dir/loop.ptl" --points - --trace >"$dir/trace.txt" 2>&1 || fail "--trace: $(cat "$dir/trace.txt")"
+echo "0.3 0.7 0.1" | "$proctex" bake "$dir/loop.ptl" --points - >"$dir/point.txt"
+/usr/bin/python3 - "$dir/trace.txt" "$dir/point.txt" <<'PY' || fail "the trace: $(cat "$dir/trace.txt")"
+import re, sys
+lines = open(sys.argv[1]).read().splitlines()
+steps = [re.match(r"\s*(\d+) \| (.*?)\s{2,}(\S.*)$", l) for l in lines[1:-1]]
+assert all(steps), lines
+numbers = [int(m.group(1)) for m in steps]
+assert numbers == [6, 7, 8] * 3 + [6, 11, 14], numbers           # three iterations, then the else branch
+assert steps[9].group(3) == "-> false" and steps[10].group(3) == "-> false", lines
+amps = [m.group(3) for m in steps if m.group(1) == "8"]
+assert amps == ["amp = 0.25", "amp = 0.125", "amp = 0.0625"], amps
+final_sum = float([m.group(3) for m in steps if m.group(1) == "7"][-1].split("= ")[1])
+colour = [float(v) for v in lines[-1].split()[1:]]
+point = [float(v) for v in open(sys.argv[2]).read().split()]
+assert abs(colour[0] - final_sum) < 1e-6 and all(abs(a - b) < 1e-6 for a, b in zip(colour, point)), (colour, point, final_sum)
+PY
+expect_error 2 "--trace follows one point" bake "$dir/loop.ptl" --trace -o "$dir/out/x.png"
+
 # Shadertoy's iChannelResolution follows the images bound to the channels (0 where none is).
 cat >"$dir/channels.glsl" <<'EOF2'
 void mainImage(out vec4 c, in vec2 f) {

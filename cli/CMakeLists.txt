@@ -10,6 +10,7 @@ add_executable(proctex
   serve/cpu_jobs.cpp
   serve/editor_server.cpp
   serve/library_files.cpp
+  serve/probe_requests.cpp
   info_command.cpp
   ir_command.cpp
   maketx_command.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cli/serve/confined_path.h"
@@ -15,8 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct BadRequest : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct BadRequest : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
 };
 
 int integer_field(const nlohmann::json& request, const char* key, int fallback, int lo, int hi) {
@@ -96,6 +97,20 @@ std::string read_file(const fs::path& path) {
 }
 
 }  // namespace
+
+std::vector<std::string> uniform_settings(const nlohmann::json& request) {
+  std::vector<std::string> out;
+  const std::vector<std::string> pairs = settings(request);
+  for (std::size_t i = 1; i < pairs.size(); i += 2) out.push_back(pairs[i]);
+  return out;
+}
+
+std::vector<std::string> texture_settings(const nlohmann::json& request, const fs::path& root) {
+  std::vector<std::string> out;
+  const std::vector<std::string> pairs = image_settings(request, root);
+  for (std::size_t i = 1; i < pairs.size(); i += 2) out.push_back(pairs[i]);
+  return out;
+}
 
 JobResult run_cpu_job(const std::string& command, const nlohmann::json& request, const fs::path& executable,
                       const fs::path& work_dir, const fs::path& root, const JobLimits& limits) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +29,11 @@ struct JobResult {
 // "spp", "time", "textures": {SAMPLER: {"path": image under `root`, "wrap": "repeat" | "clamp" |
 // "mirror"}}, and for render "object": "sphere" | "plane" | "torus"}. `work_dir` holds the
 // job's temporary files, removed when it ends. `root` is canonical.
+// The request's "uniforms" as NAME=VALUES settings, and its "textures" as NAME=IMAGE:WRAP ones
+// (each image confined to `root`). BadRequest-style errors are std::invalid_argument.
+std::vector<std::string> uniform_settings(const nlohmann::json& request);
+std::vector<std::string> texture_settings(const nlohmann::json& request, const std::filesystem::path& root);
+
 JobResult run_cpu_job(const std::string& command, const nlohmann::json& request,
                       const std::filesystem::path& executable, const std::filesystem::path& work_dir,
                       const std::filesystem::path& root, const JobLimits& limits);

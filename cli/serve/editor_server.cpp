@@ -18,6 +18,7 @@
 #include "cli/serve/confined_path.h"
 #include "cli/serve/cpu_jobs.h"
 #include "cli/serve/library_files.h"
+#include "cli/serve/probe_requests.h"
 #include "proctex/base/atomic_file.h"
 #include "proctex/base/error.h"
 
@@ -221,9 +222,31 @@ void Server::routes() {
   http_.Post("/api/compile", [](const Request& req, Response& res) {
     std::string source, why;
     if (!request_source(req, source, why)) return send_error(res, 400, why);
+    // With "show": the texture with a variable shown as its colour (probe_requests.h).
+    if (req.get_header_value("Content-Type").rfind("application/json", 0) == 0) {
+      const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+      if (body.contains("show") && body["show"].is_string() && !body["show"].get<std::string>().empty()) {
+        try {
+          return res.set_content(compile_shown(source, body["show"]).dump(), "application/json");
+        } catch (const std::invalid_argument& e) {
+          return send_error(res, 400, e.what());
+        }
+      }
+    }
     glsl::EmitOptions options;
     options.max_iterations = 100'000;  // a preview must not stall the browser's GPU
     res.set_content(compile_to_json(source, "texture.ptl", options).dump(), "application/json");
+  });
+  http_.Post("/api/value", [this](const Request& req, Response& res) {
+    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    if (body.is_discarded()) return send_error(res, 400, "the body is not valid JSON");
+    try {
+      res.set_content(value_at(body, root_).dump(), "application/json");
+    } catch (const std::invalid_argument& e) {
+      send_error(res, 400, e.what());
+    } catch (const UserError& e) {
+      send_error(res, 422, e.what());
+    }
   });
   http_.Post("/api/render", [this](const Request& req, Response& res) { cpu_job("render", req, res); });
   http_.Post("/api/bake", [this](const Request& req, Response& res) { cpu_job("bake", req, res); });

@@ -168,6 +168,30 @@ def security(proctex, textures):
         status, data = server.request("POST", "/api/bake", json.dumps({"source": sampled, "width": 16, "height": 16,
                                                                        "textures": {"image": {"path": "sub/bark.png", "wrap": "clamp"}}}))
         check(status == 200 and data[:8] == b"\x89PNG\r\n\x1a\n", "a bake with a bound image returns a PNG")
+        # Debugging: a shown variable compiles into the preview's colour; its value at a pixel.
+        marble = open(os.path.join(textures, "marble.ptl")).read()
+        status, body = server.json("POST", "/api/compile", json.dumps({"source": marble, "show": "t"}),
+                                   {"Content-Type": "application/json"})
+        check(status == 200 and body["glsl"] and body["show"] == "t", f"compile showing t ({status})")
+        status, body = server.json("POST", "/api/compile", json.dumps({"source": marble, "show": "nope@18"}),
+                                   {"Content-Type": "application/json"})
+        d = body["diagnostics"][0] if status == 200 and body["diagnostics"] else {}
+        check(d.get("line") == 18 and "nope" in d.get("message", ""), f"showing an unknown name is a diagnostic at its line ({d})")
+        status, body = server.json("POST", "/api/compile", json.dumps({"source": marble, "show": "t@x"}),
+                                   {"Content-Type": "application/json"})
+        check(status == 400 and "EXPRESSION@LINE" in body["error"], f"a malformed show is a 400 ({body})")
+        status, body = server.json("POST", "/api/value", json.dumps({"source": marble, "show": "P.xy", "x": 3, "y": 5,
+                                                                     "width": 8, "height": 8}))
+        check(status == 200 and body["components"] == 2 and abs(body["value"][0] - 3.5 / 8) < 1e-6
+              and abs(body["value"][1] - 5.5 / 8) < 1e-6, f"the value of P.xy at pixel (3, 5) of 8x8 is its centre ({body})")
+        for bad, what in [({"source": marble, "show": "t", "x": 9, "y": 0, "width": 8, "height": 8}, "'x'"),
+                          ({"source": marble, "show": "t", "x": 0, "y": 0, "width": 100000, "height": 8}, "'width'"),
+                          ({"source": marble, "x": 0, "y": 0, "width": 8, "height": 8}, "show")]:
+            status, body = server.json("POST", "/api/value", json.dumps(bad))
+            check(status == 400 and what in body["error"], f"a bad value request is a 400 naming {what} ({body})")
+        status, body = server.json("POST", "/api/value", json.dumps({"source": hostile, "show": "x", "x": 0, "y": 0,
+                                                                     "width": 8, "height": 8}))
+        check(status == 422 and "loop ran more than" in body["error"], f"the value of an endless loop is a 422 ({body})")
         check(server.alive(), "the server still answers after every hostile request")
     finally:
         server.stop()

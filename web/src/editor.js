@@ -57,14 +57,17 @@ function toDiagnostics(doc, list) {
 
 async function compileNow() {
   const source = view.state.doc.toString();
+  const show = $('show').value.trim();
   let result;
   try {
-    result = await (await api('/api/compile', source, 'text/plain')).json();
+    // With a variable to show, the server rewrites the texture to put it in place of the colour.
+    result = show ? await (await api('/api/compile', JSON.stringify({ source, show }))).json()
+                  : await (await api('/api/compile', source, 'text/plain')).json();
   } catch (e) {
     say(`compile request failed: ${e.message}`, true);
     return;
   }
-  if (source !== view.state.doc.toString()) return;  // a newer edit will compile again
+  if (source !== view.state.doc.toString() || show !== $('show').value.trim()) return;  // a newer one will compile
   view.dispatch(setDiagnostics(view.state, toDiagnostics(view.state.doc, result.diagnostics)));
   const errors = result.diagnostics.filter((d) => d.severity === 'error');
   if (!result.glsl) {
@@ -80,7 +83,7 @@ async function compileNow() {
       }
       preview.values = values;
       preview.setShader(result.glsl, uniforms, result.reads_time, result.textures);
-      say('ok');
+      say(show ? `showing ${show} (scalars grey, vectors as RGB)` : 'ok');
     } catch (e) {
       say(`the browser could not compile the GLSL: ${e.message}`, true);
     }
@@ -157,6 +160,37 @@ function bindNamedImages(source, path) {
 }
 
 $('shape').addEventListener('change', () => preview.setShape($('shape').value));
+$('show').addEventListener('change', () => { $('probe').textContent = ''; compileNow(); });
+
+// The shown value under the cursor, exactly, from the CPU: on the plane, pixel (x, y) of the
+// preview is the bake's.
+let probing = false, probeAgain = null;
+async function probeAt(x, y) {
+  const show = $('show').value.trim();
+  if (!show || $('shape').value !== 'plane') return;
+  if (probing) { probeAgain = [x, y]; return; }
+  probing = true;
+  try {
+    const canvas = $('preview'), sent = {};
+    for (const u of uniforms) if (!u.convention) sent[u.name] = values[u.name] ?? u.default;
+    const body = JSON.stringify({ source: view.state.doc.toString(), show, uniforms: sent, textures: bindings,
+                                  x, y, width: canvas.width, height: canvas.height });
+    const result = await (await api('/api/value', body)).json();
+    const shown = result.value.map((v) => Number(v.toPrecision(6)));
+    $('probe').textContent = result.components === 0 ? `${show} not reached at (${x}, ${y})`
+      : `${show} = ${shown.length === 1 ? shown[0] : `(${shown.join(', ')})`} at (${x}, ${y})`;
+  } catch (e) {
+    $('probe').textContent = e.message.split('\n')[0];
+  }
+  probing = false;
+  if (probeAgain) { const [px, py] = probeAgain; probeAgain = null; probeAt(px, py); }
+}
+$('preview').addEventListener('mousemove', (e) => {
+  const canvas = $('preview'), r = canvas.getBoundingClientRect();
+  const x = Math.floor((e.clientX - r.left) * canvas.width / r.width);
+  const y = Math.floor((r.bottom - e.clientY) * canvas.height / r.height);
+  if (x >= 0 && y >= 0 && x < canvas.width && y < canvas.height) probeAt(x, y);
+});
 $('render').addEventListener('click', async () => {
   say('rendering on the CPU...');
   try {
@@ -220,4 +254,4 @@ $('textures').addEventListener('change', () => {
 })();
 
 // For the browser tests and the curious: the editor's parts.
-window.proctexEditor = { view, preview, bindImage, get values() { return values; }, get bindings() { return bindings; } };
+window.proctexEditor = { view, preview, bindImage, probeAt, get values() { return values; }, get bindings() { return bindings; } };

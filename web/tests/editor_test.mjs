@@ -132,6 +132,32 @@ try {
     assert.match(await page.$eval('#status', (e) => e.textContent), /rendered/);
   });
 
+  await test('showing a variable previews it, and hovering gives its exact value from the CPU', async () => {
+    await page.goto(`${server.url}/?texture=marble.ptl`);
+    await page.waitForFunction(() => Number(document.body.dataset.compiled || 0) >= 1, { timeout: 20000 });
+    const n = await compiles();
+    await page.$eval('#show', (e) => { e.value = 't'; e.dispatchEvent(new Event('change')); });
+    await afterCompile(n);
+    assert.match(await page.$eval('#status', (e) => e.textContent), /showing t/);
+    const grey = await pixels();
+    for (let i = 0; i < grey.length; i += 4) assert.ok(grey[i] === grey[i + 1] && grey[i] === grey[i + 2], 'a scalar is grey');
+    await page.evaluate(() => window.proctexEditor.probeAt(100, 200));
+    await page.waitForFunction(() => /^t = /.test(document.getElementById('probe').textContent), { timeout: 20000 });
+    const text = await page.$eval('#probe', (e) => e.textContent);
+    const match = /^t = ([-\d.e]+) at \(100, 200\)$/.exec(text);
+    assert.ok(match, `the readout says '${text}'`);
+    const gpu = await page.evaluate(() => {
+      const gl = window.proctexEditor.preview.gl, data = new Uint8Array(4);
+      window.proctexEditor.preview.draw();
+      gl.readPixels(100, 200, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, data);
+      return data[0] / 255;
+    });
+    const cpu = Number(match[1]);
+    console.log(`  t at (100, 200): CPU ${cpu}, GPU ${gpu.toFixed(4)}`);
+    assert.ok(Math.abs(cpu - gpu) <= 2 / 255, `the CPU's t ${cpu} and the preview's ${gpu} differ`);
+    await page.$eval('#show', (e) => { e.value = ''; e.dispatchEvent(new Event('change')); });
+  });
+
   await test('a texture binds the images its first line names, and the preview matches the bake', async () => {
     await page.goto(`${server.url}/?texture=shaders/wrapped.ptl`);
     await page.waitForFunction(() => Number(document.body.dataset.images || 0) >= 1 && Number(document.body.dataset.compiled || 0) >= 1,

@@ -119,6 +119,8 @@ int depth_at(const std::string& code, std::size_t offset) {
   return depth;
 }
 
+std::string rewritten(const std::string& source, const ProbeRequest& request, const std::string& suffix);
+
 }  // namespace
 
 ProbeRequest parse_probe(const std::string& text) {
@@ -140,6 +142,20 @@ ProbeRequest parse_probe(const std::string& text) {
 }
 
 std::string probe_source(const std::string& source, const ProbeRequest& request) {
+  return rewritten(source, request, std::string(kSuffix));
+}
+
+std::string probe_colour_source(const std::string& source, const ProbeRequest& request, const std::string& colour_output,
+                                int colour_components) {
+  const std::string shown = "(ptl_probe_count == 1.0 ? vec3(ptl_probe_value.x) : ptl_probe_value.xyz)";
+  return rewritten(source, request,
+                   "\nvoid main() {\n  ptlm();\n  " + colour_output + " = " +
+                       (colour_components == 4 ? "vec4(" + shown + ", 1.0)" : shown) + ";\n}\n");
+}
+
+namespace {
+
+std::string rewritten(const std::string& source, const ProbeRequest& request, const std::string& suffix) {
   const std::string code = without_comments(source);
   const MainBody main = find_main(code);
   if (main.close == std::string::npos)
@@ -171,8 +187,10 @@ std::string probe_source(const std::string& source, const ProbeRequest& request)
   out.replace(main.name, kUserMain.size(), kUserMain);
   out.insert(capture_at, " ptl_show(" + request.expression + "); ");
   out.insert(prefix_at, kPrefix);
-  out += kSuffix;
+  out += suffix;
   return out;
 }
+
+}  // namespace
 
 }  // namespace proctex::texture

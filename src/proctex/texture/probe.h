@@ -28,4 +28,10 @@ ProbeRequest parse_probe(const std::string& text);
 // bool). UserError when the source has no `void main()` body to wrap, or the line is past its end.
 std::string probe_source(const std::string& source, const ProbeRequest& request);
 
+// For a preview on the GPU, where outputs other than the colour do not reach the screen: the
+// rewritten source writes the value into the texture's colour output instead (`colour_output`,
+// of `colour_components` 3 or 4): a scalar as grey, a vector as RGB, alpha 1.
+std::string probe_colour_source(const std::string& source, const ProbeRequest& request, const std::string& colour_output,
+                                int colour_components);
+
 }  // namespace proctex::texture

@@ -85,6 +85,18 @@ class CurvatureInputs : public testing::Test {
     return out;
   }
 
+  // The mesh written as an OBJ file in the test's directory, as a mesh shape.
+  Shape mesh_shape(const mesh::TriangleMesh& m, const std::string& name) const {
+    const fs::path obj = dir_ / name;
+    std::ofstream out(obj);
+    for (const Vec3f& v : m.positions) out << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
+    for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+    Shape shape;
+    shape.kind = Shape::Kind::Mesh;
+    shape.mesh_path = obj.string();
+    return shape;
+  }
+
   fs::path dir_;
   std::string texture_;
 };
@@ -160,17 +172,7 @@ TEST_F(CurvatureInputs, LatheTakesItsCurvatureFromItsProfile) {
 }
 
 TEST_F(CurvatureInputs, AFineIcosphereMeshIsWithinFivePercent) {
-  const mesh::TriangleMesh sphere = surface::testing::icosphere(4, 1.5f);
-  const fs::path obj = dir_ / "icosphere.obj";
-  {
-    std::ofstream out(obj);
-    for (const Vec3f& v : sphere.positions) out << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
-    for (const auto& t : sphere.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
-  }
-  Shape mesh;
-  mesh.kind = Shape::Kind::Mesh;
-  mesh.mesh_path = obj.string();
-  const auto seen = pixels(scene_of(mesh));
+  const auto seen = pixels(scene_of(mesh_shape(surface::testing::icosphere(4, 1.5f), "icosphere.obj")));
   ASSERT_GT(seen.size(), 300u);
   for (const Pixel& p : seen) {
     EXPECT_NEAR(p.mode[0][0], 1.0f / 1.5f, 0.05f / 1.5f);
@@ -216,17 +218,7 @@ TEST_F(CurvatureInputs, GeodesicIsTheGreatCircleDistanceOnASphereAndOnItsMesh) {
   ASSERT_GT(exact.size(), 500u);
   for (const auto& [d, p] : exact) EXPECT_NEAR(d, great_circle(p), 1e-4f);
   // The heat method on a 20480-face icosphere mesh: within 2% of the half circumference.
-  const mesh::TriangleMesh ico = surface::testing::icosphere(5, r);
-  const fs::path obj = dir_ / "sphere.obj";
-  {
-    std::ofstream out(obj);
-    for (const Vec3f& v : ico.positions) out << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
-    for (const auto& t : ico.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
-  }
-  Shape mesh;
-  mesh.kind = Shape::Kind::Mesh;
-  mesh.mesh_path = obj.string();
-  Scene meshed = scene_of(mesh);
+  Scene meshed = scene_of(mesh_shape(surface::testing::icosphere(5, r), "sphere.obj"));
   meshed.objects[0].geodesic_sources = {source};
   const auto estimated = geodesic_pixels(meshed);
   ASSERT_GT(estimated.size(), 500u);

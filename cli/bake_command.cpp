@@ -11,22 +11,26 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/show_probe.h"
-#include "proctex/texture/trace.h"
-#include "cli/frame_options.h"
 #include "cli/field_options.h"
+#include "cli/frame_options.h"
 #include "cli/noise_options.h"
 #include "cli/output_options.h"
 #include "cli/point_file.h"
+#include "cli/show_probe.h"
 #include "cli/texture_loading.h"
 #include "proctex/base/error.h"
 #include "proctex/base/srgb.h"
+#include "proctex/base/transform.h"
 #include "proctex/image/image_io.h"
 #include "proctex/mesh/mesh_io.h"
+#include "proctex/surface/curvature.h"
+#include "proctex/surface/geodesic.h"
+#include "proctex/surface/geometry_inputs.h"
 #include "proctex/texture/atlas.h"
 #include "proctex/texture/bake.h"
 #include "proctex/texture/parameters.h"
 #include "proctex/texture/points.h"
+#include "proctex/texture/trace.h"
 
 namespace proctex::cli {
 
@@ -50,6 +54,8 @@ struct BakeArgs {
   std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
   std::string show;   // --show EXPR[@LINE]
   bool trace = false;  // --points with --trace
+  float curvature_scale = 0.0f;             // --mesh: the curvature inputs' averaging radius
+  std::vector<std::string> geodesic_from;   // --mesh: the geodesic input's sources
   std::uint64_t max_iterations = 1'000'000;
 };
 
@@ -106,6 +112,27 @@ void print_points(const texture::Texture& texture, const vm::ParameterValues& pa
   std::cout << out.str();
 }
 
+// The curvature and geodesic distance at the mesh's vertices, as far as the texture reads them.
+surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,
+                                    const std::vector<std::pair<std::string, surface::GeometryInput>>& inputs,
+                                    const BakeArgs& a) {
+  surface::MeshGeometry geometry;
+  bool curvature = false, geodesic = false;
+  for (const auto& [binding, input] : inputs) (surface::is_curvature(input) ? curvature : geodesic) = true;
+  if (curvature) geometry.curvature = surface::vertex_curvature(mesh, {.scale = a.curvature_scale});
+  if (geodesic) {
+    if (a.geodesic_from.empty())
+      throw UserError(a.path + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z");
+    std::vector<Vec3f> sources;
+    for (const std::string& text : a.geodesic_from) {
+      const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
+      sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
+    }
+    geometry.geodesic = surface::geodesic_distance(mesh, sources);
+  }
+  return geometry;
+}
+
 // --mesh: the texture baked into the mesh's UV atlas.
 void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues& parameters,
                      const BakeArgs& a, Size size) {
@@ -129,16 +156,27 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   // Surface fields (the cells of proctex rd --mesh on this mesh), read at each texel's point.
   std::vector<surface::FieldRequest> requests;
   for (const std::string& text : a.fields) requests.push_back(parse_field(text));
-  const std::vector<std::string> inputs = texture.field_inputs();
+  // The geometry inputs (curvature, geodesic distance) from the mesh itself, the rest from files.
+  const auto [geometry_inputs, inputs] = surface::split_geometry_inputs(texture.field_inputs(), a.path);
   const std::vector<surface::BoundField> fields = surface::load_fields(requests, inputs);
   const std::string missing = surface::missing_field(fields, inputs);
   if (!missing.empty())
     throw UserError(a.path + ": the texture reads the surface field '" + missing + "'; give --field CELLS.ply:" + missing);
+  const surface::MeshGeometry geometry = mesh_geometry(mesh, geometry_inputs, a);
   for (const surface::BoundField& f : fields) options.fields.push_back(f.input);
-  if (!fields.empty())
-    options.fill_fields = [&fields](const texture::SurfaceBatch& points, std::span<float* const> planes) {
+  for (const auto& [binding, input] : geometry_inputs) options.fields.push_back(binding);
+  if (!options.fields.empty())
+    options.fill_fields = [&](const texture::SurfaceBatch& points, std::span<float* const> planes) {
       for (std::size_t f = 0; f < fields.size(); ++f)
         fields[f].sample(points.count, points.P, points.N, planes[f]);
+      if (geometry_inputs.empty()) return;
+      for (std::size_t lane = 0; lane < points.count; ++lane) {
+        const surface::SurfaceGeometry g =
+            geometry.at(mesh.triangles[points.triangle[lane]], points.barycentric[0][lane], points.barycentric[1][lane],
+                        points.barycentric[2][lane], vec3(points.N[0][lane], points.N[1][lane], points.N[2][lane]));
+        for (std::size_t k = 0; k < geometry_inputs.size(); ++k)
+          planes[fields.size() + k][lane] = surface::geometry_value(geometry_inputs[k].second, g);
+      }
     };
   const auto start = std::chrono::steady_clock::now();
   texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
@@ -250,6 +288,10 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
       ->excludes(points);
   add_compression_option(cmd, a.compression);
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
+  cmd->add_option("--curvature-scale", a.curvature_scale,
+                  "DISTANCE: with --mesh, the curvature inputs averaged over this radius (0: each vertex's ring)");
+  cmd->add_option("--geodesic-from", a.geodesic_from, "X,Y,Z: with --mesh, a source of the texture's `in float geodesic;`")
+      ->allow_extra_args(false);
   cmd->add_flag("--trace", a.trace, "with --points: print each statement's value for the first point, by source line");
   cmd->add_option("--show", a.show,
                   "EXPR[@LINE]: bake a variable or expression of the texture instead of its colour, when main returns "

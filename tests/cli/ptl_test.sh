@@ -299,6 +299,27 @@ assert abs(colour[0] - final_sum) < 1e-6 and all(abs(a - b) < 1e-6 for a, b in z
 PY
 expect_error 2 "--trace follows one point" bake "$dir/loop.ptl" --trace -o "$dir/out/x.png"
 
+# The curvature and geodesic inputs in an atlas bake: on the unit UV sphere (its seam welded),
+# curvature 1 within 1% and the distance from the north pole acos(y) within 2% of pi (1.0% found).
+cat >"$dir/atlas_inputs.ptl" <<'EOF2'
+in float geodesic;
+in float curvature;
+varying vec3 P;
+void main() { gl_FragColor = vec4(geodesic, curvature, P.y, 1.0); }
+EOF2
+ball="$examples/../meshes/ball.obj"
+"$proctex" bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from 0,1,0 --size 128x64 --gutter 0 -o "$dir/atlas_inputs.npy" 2>/dev/null \
+  || fail "bake --mesh with the curvature and geodesic inputs"
+/usr/bin/python3 - "$dir/atlas_inputs.npy" <<'PY' || fail "the atlas's curvature or geodesic distance is off"
+import sys, numpy as np
+a = np.load(sys.argv[1]); m = a[..., 3] > 0.5
+g, c, y = a[..., 0][m], a[..., 1][m], a[..., 2][m]
+assert m.sum() > 5000 and np.abs(c - 1).max() < 0.01, (m.sum(), c.min(), c.max())
+assert np.abs(g - np.arccos(np.clip(y, -1, 1))).max() < 0.02 * np.pi, np.abs(g - np.arccos(np.clip(y, -1, 1))).max()
+PY
+expect_error 2 "the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z" \
+  bake "$dir/atlas_inputs.ptl" --mesh "$ball" --size 16x8 -o "$dir/out/x.png"
+
 # Shadertoy's iChannelResolution follows the images bound to the channels (0 where none is).
 cat >"$dir/channels.glsl" <<'EOF2'
 void mainImage(out vec4 c, in vec2 f) {

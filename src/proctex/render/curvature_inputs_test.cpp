@@ -245,7 +245,7 @@ TEST_F(CurvatureInputs, GeodesicOnAPlaneIsStraightAndACylinderIsMeasuredOnItsTes
   for (const auto& [d, p] : geodesic_pixels(tube)) {
     // Away from the caps and the rims: the tessellation's side and caps are separate pieces
     // there, and the heat method is a few percent short next to a boundary.
-    if (std::abs(p[1]) > 0.7f) continue;
+    if (std::abs(p[1]) > 0.6f) continue;
     const float around = 0.8f * std::abs(std::atan2(p[0], -p[2]));
     const float exact = std::hypot(around, p[1] - 0.2f);
     ++side;

@@ -16,7 +16,9 @@ add_library(proctex_surface
   direction_field.cpp
   sweep.cpp
   curvature.cpp
-  geodesic.cpp)
+  geodesic.cpp
+  geometry_inputs.cpp
+  weld.cpp)
 add_library(proctex::surface ALIAS proctex_surface)
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_link_libraries(proctex_surface PUBLIC proctex::mesh proctex::base proctex_options PRIVATE Eigen3::Eigen)

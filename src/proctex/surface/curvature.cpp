@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "proctex/surface/spatial_grid.h"
+#include "proctex/surface/weld.h"
 
 namespace proctex::surface {
 
@@ -201,9 +202,22 @@ Curvature principal(const Tensor& shape, const D3& n) {
   return out;
 }
 
+std::vector<Curvature> welded_curvature(const mesh::TriangleMesh& mesh, const CurvatureOptions& options);
+
 }  // namespace
 
-std::vector<Curvature> vertex_curvature(const mesh::TriangleMesh& mesh, const CurvatureOptions& options) {
+std::vector<Curvature> vertex_curvature(const mesh::TriangleMesh& input, const CurvatureOptions& options) {
+  // On the welded mesh, so that a uv seam is no boundary; each input vertex takes its weld's.
+  const WeldedMesh welded = weld(input);
+  const std::vector<Curvature> on_welded = welded_curvature(welded.mesh, options);
+  std::vector<Curvature> out(input.positions.size());
+  for (std::size_t v = 0; v < out.size(); ++v) out[v] = on_welded[welded.remap[v]];
+  return out;
+}
+
+namespace {
+
+std::vector<Curvature> welded_curvature(const mesh::TriangleMesh& mesh, const CurvatureOptions& options) {
   const std::size_t n = mesh.positions.size();
   const std::vector<D3> normals = vertex_normals(mesh);
   std::vector<VertexSums> sums(n);
@@ -266,6 +280,8 @@ std::vector<Curvature> vertex_curvature(const mesh::TriangleMesh& mesh, const Cu
   }
   return out;
 }
+
+}  // namespace
 
 Curvature interpolate_curvature(const Curvature& a, const Curvature& b, const Curvature& c, float wa, float wb, float wc,
                                 const Vec3f& normal) {

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "proctex/surface/weld.h"
+
 namespace proctex::surface {
 
 namespace {
@@ -62,9 +64,23 @@ std::vector<int> components(std::size_t n, const std::vector<Face>& faces) {
   return label;
 }
 
+std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources);
+
 }  // namespace
 
-std::vector<float> geodesic_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources) {
+std::vector<float> geodesic_distance(const mesh::TriangleMesh& input, const std::vector<Vec3f>& sources) {
+  // On the welded mesh, so that a uv seam is no boundary; each input vertex takes its weld's.
+  const WeldedMesh welded = weld(input);
+  const std::vector<float> on_welded = welded_distance(welded.mesh, sources);
+  if (on_welded.empty()) return {};
+  std::vector<float> out(input.positions.size());
+  for (std::size_t v = 0; v < out.size(); ++v) out[v] = on_welded[welded.remap[v]];
+  return out;
+}
+
+namespace {
+
+std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources) {
   const std::size_t n = mesh.positions.size();
   const std::vector<Face> faces = usable_faces(mesh);
   if (sources.empty() || faces.empty()) return {};
@@ -155,5 +171,7 @@ std::vector<float> geodesic_distance(const mesh::TriangleMesh& mesh, const std::
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace proctex::surface

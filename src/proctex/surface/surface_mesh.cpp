@@ -1,5 +1,7 @@
 #include "proctex/surface/surface_mesh.h"
 
+#include "proctex/surface/weld.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -20,33 +22,16 @@ std::string where(const Vec3f& p) {
   return text;
 }
 
-struct PositionKey {
-  std::uint32_t bits[3];
-  bool operator==(const PositionKey&) const = default;
-};
-struct PositionHash {
-  std::size_t operator()(const PositionKey& k) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (std::uint32_t b : k.bits) h = (h ^ b) * 0x100000001b3ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
 // Welds vertices at exactly the same position (+0 and -0 alike) and maps the triangles.
 void weld(const mesh::TriangleMesh& in, SurfaceMesh& out) {
-  std::unordered_map<PositionKey, std::uint32_t, PositionHash> index;
-  index.reserve(in.positions.size());
-  std::vector<std::uint32_t> remap(in.positions.size());
   for (std::size_t v = 0; v < in.positions.size(); ++v) {
     const Vec3f& p = in.positions[v];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw UserError(out.source + ": vertex " + std::to_string(v) + " has a position that is not a finite number");
-    PositionKey key;
-    for (int c = 0; c < 3; ++c) key.bits[c] = std::bit_cast<std::uint32_t>(p[c] + 0.0f);
-    const auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(out.positions.size()));
-    if (inserted) out.positions.push_back(p);
-    remap[v] = it->second;
   }
+  WeldedPositions welded = weld_positions(in.positions);
+  out.positions = std::move(welded.positions);
+  const std::vector<std::uint32_t>& remap = welded.remap;
   out.triangles.reserve(in.triangles.size());
   std::set<std::array<std::uint32_t, 3>> seen;
   for (std::size_t t = 0; t < in.triangles.size(); ++t) {

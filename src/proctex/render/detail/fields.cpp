@@ -35,14 +35,9 @@ void prepare_geodesic(PreparedObject& object, const Object& source, const std::s
 }  // namespace
 
 void prepare_fields(PreparedObject& object, const Object& source, const std::string& owner) {
-  std::vector<std::string> inputs;
-  if (object.texture.texture)
-    for (const std::string& binding : object.texture.texture->field_inputs()) {
-      if (const std::string why = geometry_input_error(binding); !why.empty())
-        throw UserError(owner + ": the texture's input " + why);
-      if (const auto geometry = geometry_input(binding)) object.geometry_inputs.emplace_back(binding, *geometry);
-      else inputs.push_back(binding);
-    }
+  auto [geometry, inputs] = surface::split_geometry_inputs(
+      object.texture.texture ? object.texture.texture->field_inputs() : std::vector<std::string>{}, owner);
+  object.geometry_inputs = std::move(geometry);
   for (const auto& [binding, input] : object.geometry_inputs) {
     object.needs_curvature = object.needs_curvature || is_curvature(input);
     object.needs_geodesic = object.needs_geodesic || !is_curvature(input);

@@ -28,47 +28,6 @@ surface::Curvature principal(float k1, float k2, const Vec3f& direction) {
 
 }  // namespace
 
-std::optional<GeometryInput> geometry_input(std::string_view binding) {
-  if (binding == "curvature") return GeometryInput::Mean;
-  if (binding == "gaussian_curvature") return GeometryInput::Gaussian;
-  if (binding == "principal.x") return GeometryInput::K1;
-  if (binding == "principal.y") return GeometryInput::K2;
-  if (binding == "principal_dir.x") return GeometryInput::DirectionX;
-  if (binding == "principal_dir.y") return GeometryInput::DirectionY;
-  if (binding == "principal_dir.z") return GeometryInput::DirectionZ;
-  if (binding == "geodesic") return GeometryInput::Geodesic;
-  return std::nullopt;
-}
-
-std::string geometry_input_error(std::string_view binding) {
-  const std::string_view base = binding.substr(0, binding.find('.'));
-  const bool component = base.size() != binding.size();
-  if ((base == "curvature" || base == "gaussian_curvature" || base == "geodesic") && component)
-    return "'" + std::string(base) + "' is a float (in float " + std::string(base) + ";)";
-  if (base == "principal" && (!component || binding.back() == 'z' || binding.back() == 'w'))
-    return "'principal' is a vec2, (k1, k2) (in vec2 principal;)";
-  if (base == "principal_dir" && (!component || binding.back() == 'w'))
-    return "'principal_dir' is a vec3, k1's direction (in vec3 principal_dir;)";
-  return "";
-}
-
-bool is_curvature(GeometryInput input) { return input != GeometryInput::Geodesic; }
-
-float geometry_value(GeometryInput input, const SurfaceGeometry& g) {
-  const surface::Curvature& c = g.curvature;
-  switch (input) {
-    case GeometryInput::Geodesic: return g.geodesic;
-    case GeometryInput::Mean: return c.mean;
-    case GeometryInput::Gaussian: return c.gaussian;
-    case GeometryInput::K1: return c.k1;
-    case GeometryInput::K2: return c.k2;
-    case GeometryInput::DirectionX: return c.direction[0];
-    case GeometryInput::DirectionY: return c.direction[1];
-    case GeometryInput::DirectionZ: return c.direction[2];
-  }
-  return 0.0f;
-}
-
 surface::Curvature shape_curvature(const Shape& shape, const Vec3f& p, const Vec3f& n) {
   switch (shape.kind) {
     case Shape::Kind::Sphere: {

@@ -1,10 +1,6 @@
 #pragma once
-// The texture inputs the renderer computes from the surface itself, where other field inputs
-// come from files (docs/ptl.md): `in float curvature;` (the mean curvature),
-// `in float gaussian_curvature;`, `in vec2 principal;` (k1 >= k2) and `in vec3 principal_dir;`
-// (k1's direction, a unit tangent), in object space; and `in float geodesic;`, the distance along
-// the surface from the object's geodesic sources. Exact on the analytic shapes and lathes,
-// estimated per vertex on meshes (surface/curvature.h) and interpolated at the hit.
+// The geometry inputs (surface/geometry_inputs.h) on the renderer's analytic shapes: curvature
+// in closed form, and geodesic distance where a closed form exists (spheres and planes).
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,28 +9,12 @@
 #include "proctex/base/vec.h"
 #include "proctex/render/scene.h"
 #include "proctex/surface/curvature.h"
+#include "proctex/surface/geometry_inputs.h"
 
 namespace proctex::render::detail {
 
-enum class GeometryInput { Mean, Gaussian, K1, K2, DirectionX, DirectionY, DirectionZ, Geodesic };
-
-// What the geometry inputs are at a hit.
-struct SurfaceGeometry {
-  surface::Curvature curvature;
-  float geodesic = 0.0f;  // -1 where no source reaches
-};
-
-// The input a texture's field binding ("curvature", "principal.x", "principal_dir.z", ...)
-// names, if it is one.
-std::optional<GeometryInput> geometry_input(std::string_view binding);
-
-// Why a binding of one of these names has the wrong type ("'principal' is a vec2 (k1, k2)..."),
-// or "" when it is right or not one of them.
-std::string geometry_input_error(std::string_view binding);
-
-float geometry_value(GeometryInput input, const SurfaceGeometry& g);
-
-bool is_curvature(GeometryInput input);
+using surface::GeometryInput;
+using surface::SurfaceGeometry;
 
 // The closed-form geodesic distance on a sphere (great circles) or a bounded or unbounded plane
 // (straight lines) from the nearest of `sources` (projected onto the surface); nothing for other

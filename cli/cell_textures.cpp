@@ -2,9 +2,14 @@
 
 #include <algorithm>
 
+#include "cli/noise_options.h"
+
 #include "proctex/base/error.h"
 #include "proctex/base/parallel.h"
 #include "proctex/base/transform.h"
+#include "proctex/surface/curvature.h"
+#include "proctex/surface/geodesic.h"
+#include "proctex/surface/geometry_inputs.h"
 #include "proctex/texture/evaluator.h"
 #include "proctex/vm/parameter_values.h"
 
@@ -13,11 +18,51 @@ namespace {
 
 constexpr std::size_t kChunk = 256;
 
+// The geometry inputs the texture reads, at each cell (empty when it reads none).
+struct CellGeometry {
+  std::vector<std::pair<std::string, surface::GeometryInput>> inputs;
+  std::vector<surface::SurfaceGeometry> at;  // per cell
+};
+
+CellGeometry cell_geometry(const texture::Texture& texture, const surface::CellGraph& cells, const CellSurface& surface) {
+  CellGeometry out;
+  out.inputs = surface::split_geometry_inputs(texture.field_inputs(), texture.file_name()).first;
+  if (out.inputs.empty()) return out;
+  if (!surface.mesh) throw UserError(texture.file_name() + ": this texture's curvature or geodesic inputs have no surface here");
+  mesh::TriangleMesh welded;
+  welded.positions = surface.mesh->positions;
+  welded.normals = surface.mesh->vertex_normals;
+  welded.triangles = surface.mesh->triangles;
+  surface::MeshGeometry geometry;
+  bool curvature = false, geodesic = false;
+  for (const auto& [binding, input] : out.inputs) (surface::is_curvature(input) ? curvature : geodesic) = true;
+  if (curvature) geometry.curvature = surface::vertex_curvature(welded, {.scale = surface.curvature_scale});
+  if (geodesic) {
+    if (surface.geodesic_from.empty())
+      throw UserError(texture.file_name() + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z");
+    std::vector<Vec3f> sources;
+    for (const std::string& text : surface.geodesic_from) {
+      const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
+      sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
+    }
+    geometry.geodesic = surface::geodesic_distance(welded, sources);
+  }
+  out.at.resize(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const surface::SurfacePoint& site = cells.sites[i];
+    if (site.triangle >= welded.triangles.size()) continue;
+    const Vec3f w = surface::barycentric(*surface.mesh, site.triangle, site.position);
+    out.at[i] = geometry.at(welded.triangles[site.triangle], w[0], w[1], w[2], cells.normals[i]);
+  }
+  return out;
+}
+
 // Runs the texture over the cells in chunks; `fill` receives each chunk's outputs.
 template <class Fill>
 void shade_cells(const texture::Texture& texture, const surface::CellGraph& cells, int threads,
-                 bool want_direction, Fill&& fill) {
+                 bool want_direction, const CellSurface& surface, Fill&& fill) {
   const vm::ParameterValues parameters(texture.executable());
+  const CellGeometry geometry = cell_geometry(texture, cells, surface);
   parallel_for_chunks(cells.size(), kChunk, threads, [&](std::size_t begin, std::size_t end) {
     texture::Evaluator evaluator(texture, parameters, {});
     const std::size_t n = end - begin;
@@ -34,6 +79,14 @@ void shade_cells(const texture::Texture& texture, const surface::CellGraph& cell
     vm::ShadingBatch batch;
     batch.count = n;
     for (int c = 0; c < 3; ++c) batch.P[c] = p[c], batch.N[c] = nn[c];
+    std::vector<float> geometry_planes(geometry.inputs.size() * n);
+    std::vector<vm::FieldInput> fields;
+    for (std::size_t k = 0; k < geometry.inputs.size(); ++k) {
+      float* plane = geometry_planes.data() + k * n;
+      for (std::size_t i = 0; i < n; ++i) plane[i] = surface::geometry_value(geometry.inputs[k].second, geometry.at[begin + i]);
+      fields.push_back({geometry.inputs[k].first, plane});
+    }
+    batch.fields = fields;
     vm::OutputBatch out;
     for (int c = 0; c < 4; ++c) out.color[c] = color[c];
     if (want_direction) out.other.push_back({"direction", {dir[0], dir[1], dir[2]}});
@@ -45,9 +98,9 @@ void shade_cells(const texture::Texture& texture, const surface::CellGraph& cell
 }  // namespace
 
 std::vector<float> luminance_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
-                                      int threads) {
+                                      int threads, const CellSurface& surface) {
   std::vector<float> out(cells.size());
-  shade_cells(texture, cells, threads, false, [&](std::size_t begin, std::size_t n, float* const* color, float* const*) {
+  shade_cells(texture, cells, threads, false, surface, [&](std::size_t begin, std::size_t n, float* const* color, float* const*) {
     for (std::size_t i = 0; i < n; ++i)
       out[begin + i] = 0.2126f * color[0][i] + 0.7152f * color[1][i] + 0.0722f * color[2][i];
   });
@@ -62,10 +115,10 @@ void check_direction_output(const texture::Texture& texture) {
 }
 
 std::vector<Vec3f> direction_at_cells(const texture::Texture& texture, const surface::CellGraph& cells,
-                                      int threads) {
+                                      int threads, const CellSurface& surface) {
   check_direction_output(texture);
   std::vector<Vec3f> out(cells.size());
-  shade_cells(texture, cells, threads, true, [&](std::size_t begin, std::size_t n, float* const*, float* const* dir) {
+  shade_cells(texture, cells, threads, true, surface, [&](std::size_t begin, std::size_t n, float* const*, float* const* dir) {
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f d{{dir[0][i], dir[1][i], dir[2][i]}};
       const Vec3f normal = cells.normals[begin + i];

@@ -37,6 +37,9 @@ struct RdArgs {
   bool strict = false, describe = false;
   // On a mesh's surface (cli/rd_surface.cpp).
   std::string mesh, laplacian = "turk", retile, direction;
+  // with --mesh: for PTL maps and directions reading the surface's curvature or geodesic distance
+  float curvature_scale = 0.0f;
+  std::vector<std::string> geodesic_from;
   std::size_t cells = 10000;
   int relax = -1;
   std::string job;            // a job file (cli/rd_job.cpp) gave these

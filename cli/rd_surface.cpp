@@ -64,8 +64,9 @@ void check_direction_preset(const std::string& spec) {
   if (!surface::is_direction_preset(spec)) surface::preset_directions(spec, {});
 }
 
-std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads) {
-  if (is_texture(spec)) return direction_at_cells(*load_texture(spec), cells, threads);
+std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads,
+                                   const CellSurface& surface) {
+  if (is_texture(spec)) return direction_at_cells(*load_texture(spec), cells, threads, surface);
   return surface::preset_directions(spec, cells);
 }
 
@@ -121,8 +122,9 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
   const rd::Domain domain = rd::Domain::cells(cells);
   rd::SurfaceDiffusion diffusion;
   diffusion.weights = surface::laplacian_weights(cells, laplacian, model.spacing());
-  if (direction_texture) diffusion.direction = direction_at_cells(*direction_texture, cells, a.threads);
-  else if (!a.direction.empty()) diffusion.direction = direction_field(a.direction, cells, a.threads);
+  const CellSurface on{&mesh, a.curvature_scale, a.geodesic_from};
+  if (direction_texture) diffusion.direction = direction_at_cells(*direction_texture, cells, a.threads, on);
+  else if (!a.direction.empty()) diffusion.direction = direction_field(a.direction, cells, a.threads, on);
 
   rd::SolverOptions options;
   options.dt = a.dt.value_or(model.default_dt());
@@ -131,7 +133,7 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
   options.anisotropy = resolve_anisotropy(settings, model.species());
   if (!a.diffusion_map.empty()) {
     const DiffusionMapSpec spec = parse_diffusion_map(a.diffusion_map);
-    std::vector<float> scale = luminance_at_cells(*map_texture, cells, a.threads);
+    std::vector<float> scale = luminance_at_cells(*map_texture, cells, a.threads, on);
     for (float& v : scale) {
       if (!std::isfinite(v)) throw UserError("--diffusion-map " + spec.path + ": the map has non-finite values");
       v = spec.min + std::clamp(v, 0.0f, 1.0f) * (spec.max - spec.min);

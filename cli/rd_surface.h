@@ -1,5 +1,6 @@
 #pragma once
 // `proctex rd --mesh MESH`: reaction-diffusion grown on the mesh's surface itself (Turk 1991).
+#include "cli/cell_textures.h"
 #include "cli/rd_options.h"
 #include "proctex/rd/model.h"
 #include "proctex/surface/cells.h"
@@ -14,6 +15,7 @@ void run_rd_surface(const RdArgs& args, rd::Model& model);
 // the axis through the cells' centre) or a PTL texture's `out vec3 direction`, projected onto
 // each cell's tangent plane and normalised. UserError naming --direction otherwise.
 void check_direction_preset(const std::string& spec);
-std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads);
+std::vector<Vec3f> direction_field(const std::string& spec, const surface::CellGraph& cells, int threads,
+                                   const CellSurface& surface = {});
 
 }  // namespace proctex::cli

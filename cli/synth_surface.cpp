@@ -138,7 +138,7 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
 
   const surface::PointHierarchy hierarchy = surface::build_hierarchy(surface, hierarchy_options);
   const double points_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::vector<Vec3f> guide = keys_file ? std::vector<Vec3f>{} : direction_field(a.direction, hierarchy.levels[0], a.threads);
+  const std::vector<Vec3f> guide = keys_file ? std::vector<Vec3f>{} : direction_field(a.direction, hierarchy.levels[0], a.threads, {&surface, 0.0f, {}});
   const auto field = surface::hierarchy_directions(hierarchy, keys, guide, 40, a.threads);
   const auto sweep = surface::sweep_distances(hierarchy, field, 60, a.threads);
 

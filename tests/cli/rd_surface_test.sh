@@ -150,5 +150,21 @@ printf 'OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 
 expect_error 2 "fin.off: not a surface: 1 of its 7 edges are shared by three or more triangles" \
   rd --mesh "$dir/fin.off" -o "$dir/out/x.ply"
 
+# Curvature and geodesic inputs in the textures rd reads at the cells: a principal-direction
+# field steers the anisotropy (the pattern differs from the isotropic one), a curvature map
+# scales the diffusion, and a geodesic input without sources is an error saying so.
+rd_dir="$(cd "$examples" && pwd)/rd"
+"$proctex" rd --model meinhardt --mesh "$bunny" --cells 600 --steps 1500 -o "$dir/iso.ply" 2>/dev/null
+"$proctex" rd --model meinhardt --mesh "$bunny" --cells 600 --steps 1500 --direction "$rd_dir/principal_direction.ptl" \
+  --anisotropy 1.6,0.4 --curvature-scale 0.01 -o "$dir/principal.ply" 2>"$dir/log" || fail "rd --direction principal_direction.ptl: $(cat "$dir/log")"
+"$proctex" rd --mesh "$bunny" --cells 600 --steps 1500 --diffusion-map "$rd_dir/curvature_map.ptl:0.4,1.6" \
+  -o "$dir/curvature.ply" 2>"$dir/log" || fail "rd --diffusion-map curvature_map.ptl: $(cat "$dir/log")"
+cmp -s "$dir/iso.ply" "$dir/principal.ply" && fail "the principal-direction field changed nothing"
+printf 'in float geodesic;\nout vec3 direction;\nvoid main() { direction = vec3(geodesic); }\n' >"$dir/geodesic_dir.ptl"
+expect_failure 2 "the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z" \
+  rd --mesh "$bunny" --cells 200 --steps 10 --direction "$dir/geodesic_dir.ptl" --anisotropy 1.6,0.4 -o "$dir/out/x.ply"
+"$proctex" rd --mesh "$bunny" --cells 200 --steps 10 --direction "$dir/geodesic_dir.ptl" --anisotropy 1.6,0.4 \
+  --geodesic-from 0,0.1,0 -o "$dir/geodesic.ply" 2>"$dir/log" || fail "rd with a geodesic direction texture: $(cat "$dir/log")"
+
 [ "$failures" -eq 0 ] || exit 1
 echo "rd_surface_test: all passed"

@@ -112,27 +112,6 @@ void print_points(const texture::Texture& texture, const vm::ParameterValues& pa
   std::cout << out.str();
 }
 
-// The curvature and geodesic distance at the mesh's vertices, as far as the texture reads them.
-surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,
-                                    const std::vector<std::pair<std::string, surface::GeometryInput>>& inputs,
-                                    const BakeArgs& a) {
-  surface::MeshGeometry geometry;
-  bool curvature = false, geodesic = false;
-  for (const auto& [binding, input] : inputs) (surface::is_curvature(input) ? curvature : geodesic) = true;
-  if (curvature) geometry.curvature = surface::vertex_curvature(mesh, {.scale = a.curvature_scale});
-  if (geodesic) {
-    if (a.geodesic_from.empty())
-      throw UserError(a.path + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z");
-    std::vector<Vec3f> sources;
-    for (const std::string& text : a.geodesic_from) {
-      const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
-      sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
-    }
-    geometry.geodesic = surface::geodesic_distance(mesh, sources);
-  }
-  return geometry;
-}
-
 // --mesh: the texture baked into the mesh's UV atlas.
 void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues& parameters,
                      const BakeArgs& a, Size size) {
@@ -162,7 +141,7 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   const std::string missing = surface::missing_field(fields, inputs);
   if (!missing.empty())
     throw UserError(a.path + ": the texture reads the surface field '" + missing + "'; give --field CELLS.ply:" + missing);
-  const surface::MeshGeometry geometry = mesh_geometry(mesh, geometry_inputs, a);
+  const surface::MeshGeometry geometry = mesh_geometry(mesh, geometry_inputs, a.curvature_scale, a.geodesic_from, a.path);
   for (const surface::BoundField& f : fields) options.fields.push_back(f.input);
   for (const auto& [binding, input] : geometry_inputs) options.fields.push_back(binding);
   if (!options.fields.empty())

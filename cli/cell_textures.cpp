@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "cli/noise_options.h"
+#include "cli/field_options.h"
 
 #include "proctex/base/error.h"
 #include "proctex/base/parallel.h"
@@ -33,20 +33,8 @@ CellGeometry cell_geometry(const texture::Texture& texture, const surface::CellG
   welded.positions = surface.mesh->positions;
   welded.normals = surface.mesh->vertex_normals;
   welded.triangles = surface.mesh->triangles;
-  surface::MeshGeometry geometry;
-  bool curvature = false, geodesic = false;
-  for (const auto& [binding, input] : out.inputs) (surface::is_curvature(input) ? curvature : geodesic) = true;
-  if (curvature) geometry.curvature = surface::vertex_curvature(welded, {.scale = surface.curvature_scale});
-  if (geodesic) {
-    if (surface.geodesic_from.empty())
-      throw UserError(texture.file_name() + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z");
-    std::vector<Vec3f> sources;
-    for (const std::string& text : surface.geodesic_from) {
-      const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
-      sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
-    }
-    geometry.geodesic = surface::geodesic_distance(welded, sources);
-  }
+  const surface::MeshGeometry geometry =
+      mesh_geometry(welded, out.inputs, surface.curvature_scale, surface.geodesic_from, texture.file_name());
   out.at.resize(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const surface::SurfacePoint& site = cells.sites[i];

@@ -2,7 +2,11 @@
 
 #include <filesystem>
 
+#include "cli/noise_options.h"
 #include "proctex/base/error.h"
+#include "proctex/base/transform.h"
+#include "proctex/surface/curvature.h"
+#include "proctex/surface/geodesic.h"
 
 namespace proctex::cli {
 
@@ -24,6 +28,31 @@ surface::FieldRequest parse_field(const std::string& text) {
   if (!std::filesystem::is_regular_file(field.path))
     throw UserError("--field " + text + ": file not found: '" + field.path + "'");
   return field;
+}
+
+std::vector<Vec3f> parse_geodesic_sources(const std::vector<std::string>& texts) {
+  std::vector<Vec3f> sources;
+  for (const std::string& text : texts) {
+    const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
+    sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
+  }
+  return sources;
+}
+
+surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,
+                                    const std::vector<std::pair<std::string, surface::GeometryInput>>& inputs,
+                                    float curvature_scale, const std::vector<std::string>& geodesic_from,
+                                    const std::string& owner) {
+  surface::MeshGeometry geometry;
+  bool curvature = false, geodesic = false;
+  for (const auto& [binding, input] : inputs) (surface::is_curvature(input) ? curvature : geodesic) = true;
+  if (curvature) geometry.curvature = surface::vertex_curvature(mesh, {.scale = curvature_scale});
+  if (geodesic) {
+    if (geodesic_from.empty())
+      throw UserError(owner + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z");
+    geometry.geodesic = surface::geodesic_distance(mesh, parse_geodesic_sources(geodesic_from));
+  }
+  return geometry;
 }
 
 }  // namespace proctex::cli

@@ -55,10 +55,7 @@ render::Scene texture_scene(const RenderArgs& a) {
   if (a.curvature_scale < 0.0f || !std::isfinite(a.curvature_scale))
     throw UserError("--curvature-scale: expected a distance >= 0, got " + std::to_string(a.curvature_scale));
   scene.objects[0].curvature_scale = a.curvature_scale;
-  for (const std::string& text : a.geodesic_from) {
-    const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
-    scene.objects[0].geodesic_sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
-  }
+  scene.objects[0].geodesic_sources = parse_geodesic_sources(a.geodesic_from);
   return scene;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "proctex/surface/weld.h"
 
@@ -64,14 +65,75 @@ std::vector<int> components(std::size_t n, const std::vector<Face>& faces) {
   return label;
 }
 
-std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources);
+std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources,
+                                   const std::vector<bool>& region);
+
+// The vertices on an edge that only one face has.
+std::vector<bool> boundary_vertices(std::size_t n, const std::vector<Face>& faces) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(3 * faces.size());
+  for (const Face& f : faces)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = f.v[static_cast<std::size_t>(k)], b = f.v[static_cast<std::size_t>((k + 1) % 3)];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<bool> boundary(n, false);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) boundary[edges[i].first] = boundary[edges[i].second] = true;
+    i = j;
+  }
+  return boundary;
+}
+
+// x with A x = b at the vertices not fixed and x = 0 at those fixed (A symmetric positive
+// definite): the system over the free vertices alone.
+Eigen::VectorXd solve_with_zeros(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, const std::vector<bool>& fixed) {
+  const auto n = static_cast<std::size_t>(a.rows());
+  std::vector<Eigen::Index> free_index(n, -1);
+  Eigen::Index free_count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!fixed[i]) free_index[i] = free_count++;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows());
+  if (free_count == 0) return x;
+  std::vector<Eigen::Triplet<double, Eigen::Index>> entries;
+  entries.reserve(static_cast<std::size_t>(a.nonZeros()));
+  for (Eigen::Index column = 0; column < a.outerSize(); ++column)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, column); it; ++it) {
+      const Eigen::Index r = free_index[static_cast<std::size_t>(it.row())], c = free_index[static_cast<std::size_t>(it.col())];
+      if (r >= 0 && c >= 0) entries.emplace_back(r, c, it.value());
+    }
+  Eigen::SparseMatrix<double> reduced(free_count, free_count);
+  reduced.setFromTriplets(entries.begin(), entries.end());
+  Eigen::VectorXd rhs(free_count);
+  for (std::size_t i = 0; i < n; ++i)
+    if (free_index[i] >= 0) rhs[free_index[i]] = b[static_cast<Eigen::Index>(i)];
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(reduced);
+  const Eigen::VectorXd y = solver.solve(rhs);
+  for (std::size_t i = 0; i < n; ++i)
+    if (free_index[i] >= 0) x[static_cast<Eigen::Index>(i)] = y[free_index[i]];
+  return x;
+}
 
 }  // namespace
 
 std::vector<float> geodesic_distance(const mesh::TriangleMesh& input, const std::vector<Vec3f>& sources) {
+  return geodesic_distance(input, sources, {});
+}
+
+std::vector<float> geodesic_distance(const mesh::TriangleMesh& input, const std::vector<Vec3f>& sources,
+                                     const std::vector<bool>& region) {
   // On the welded mesh, so that a uv seam is no boundary; each input vertex takes its weld's.
   const WeldedMesh welded = weld(input);
-  const std::vector<float> on_welded = welded_distance(welded.mesh, sources);
+  std::vector<bool> welded_region;
+  if (region.size() == input.positions.size()) {
+    welded_region.assign(welded.mesh.positions.size(), false);
+    for (std::size_t v = 0; v < region.size(); ++v)
+      if (region[v]) welded_region[welded.remap[v]] = true;
+  }
+  const std::vector<float> on_welded = welded_distance(welded.mesh, sources, welded_region);
   if (on_welded.empty()) return {};
   std::vector<float> out(input.positions.size());
   for (std::size_t v = 0; v < out.size(); ++v) out[v] = on_welded[welded.remap[v]];
@@ -80,10 +142,11 @@ std::vector<float> geodesic_distance(const mesh::TriangleMesh& input, const std:
 
 namespace {
 
-std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources) {
+std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources,
+                                   const std::vector<bool>& region) {
   const std::size_t n = mesh.positions.size();
   const std::vector<Face> faces = usable_faces(mesh);
-  if (sources.empty() || faces.empty()) return {};
+  if (faces.empty()) return {};
 
   // The cotangent Laplacian (positive semi-definite: (L u)_i = 1/2 sum (cot a + cot b)(u_i - u_j)),
   // the lumped vertex areas and the mean edge length.
@@ -131,10 +194,22 @@ std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::ve
       source_vertices.push_back(best);
     }
   }
+  for (std::size_t i = 0; i < region.size(); ++i)
+    if (region[i] && on_face[i]) {
+      heat0[static_cast<Eigen::Index>(i)] = 1.0;
+      source_vertices.push_back(i);
+    }
+  if (source_vertices.empty()) return {};
 
-  // 1. Heat for a time t = h^2 (the paper's choice): (A + t L) u = u0.
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat_solver(mass + (h * h) * laplacian);
-  const Eigen::VectorXd heat = heat_solver.solve(heat0);
+  // 1. Heat for a time t = h^2 (the paper's choice): (A + t L) u = u0. On a surface with
+  //    boundaries (scans with holes, sheets), the mean of the heat with no flow through them and
+  //    the heat held at 0 on them, as the paper advises: either alone bends the distance near
+  //    the boundary (by 3% of a sheet's size at its far corners, with no flow alone).
+  const Eigen::SparseMatrix<double> heat_system = mass + (h * h) * laplacian;
+  Eigen::VectorXd heat = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>(heat_system).solve(heat0);
+  const std::vector<bool> boundary = boundary_vertices(n, faces);
+  if (std::find(boundary.begin(), boundary.end(), true) != boundary.end())
+    heat = 0.5 * (heat + solve_with_zeros(heat_system, heat0, boundary));
   // 2. The normalised direction of heat flow on each face, X = -grad u / |grad u|, and its
   //    integrated divergence at each vertex: 1/2 sum cot(theta_1) (e_1 . X) + cot(theta_2) (e_2 . X).
   Eigen::VectorXd divergence = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
@@ -156,9 +231,12 @@ std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::ve
     }
   }
   // 3. The distance: L phi = -div (the Laplacian made definite by a touch of the mass), shifted
-  //    so that each source's piece starts at 0.
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> poisson(laplacian + (1e-8 * h * h) * mass);
-  const Eigen::VectorXd phi = poisson.solve(-divergence);
+  //    so that each source's piece starts at 0. With a region it is held at 0 on every source
+  //    instead: inside a region the heat is nearly even and its direction noise.
+  std::vector<bool> fixed(n, false);
+  if (!region.empty())
+    for (std::size_t s : source_vertices) fixed[s] = true;
+  const Eigen::VectorXd phi = solve_with_zeros(laplacian + (1e-8 * h * h) * mass, -divergence, fixed);
   std::vector<double> shift(n, std::numeric_limits<double>::infinity());
   for (std::size_t s : source_vertices) {
     double& at = shift[static_cast<std::size_t>(label[s])];

@@ -23,4 +23,9 @@ namespace proctex::surface {
 // Degenerate faces are skipped. Empty when there are no sources or no faces.
 std::vector<float> geodesic_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources);
 
+// The same from `sources` and from a region: the vertices v with region[v] set (one entry per
+// vertex, or none), where the distance is 0. Empty when there is neither.
+std::vector<float> geodesic_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources,
+                                     const std::vector<bool>& region);
+
 }  // namespace proctex::surface

@@ -40,6 +40,60 @@ TEST(Geodesic, IsTheEuclideanDistanceOnAPlaneFromTheNearestSource) {
   EXPECT_LT(worst, 0.02f * 2.0f) << "largest error " << worst;
 }
 
+// From a region: a disc on a plane (the distance to its rim outside, 0 inside), with a point
+// source too, and a cap on a sphere (the great-circle distance to its rim).
+TEST(Geodesic, FromARegionIsTheDistanceToItsRim) {
+  const mesh::TriangleMesh plane = testing::sheet(80, 2.0f);
+  const Vec3f centre = vec3(0.7f, 0.9f, 0.0f), point = vec3(1.8f, 0.2f, 0.0f);
+  const float radius = 0.3f;
+  std::vector<bool> disc(plane.positions.size());
+  for (std::size_t i = 0; i < disc.size(); ++i) disc[i] = length(plane.positions[i] - centre) <= radius;
+  const auto worst_on_plane = [&](const std::vector<Vec3f>& points) {
+    const std::vector<float> d = geodesic_distance(plane, points, disc);
+    EXPECT_EQ(d.size(), plane.positions.size());
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const Vec3f p = plane.positions[i];
+      float exact = std::max(0.0f, length(p - centre) - radius);
+      for (const Vec3f& q : points) exact = std::min(exact, length(p - q));
+      worst = std::max(worst, std::abs(d[i] - exact));
+      if (disc[i]) {
+        EXPECT_EQ(d[i], 0.0f);
+      }
+    }
+    return worst;
+  };
+  EXPECT_LT(worst_on_plane({}), 0.02f * 2.0f);
+  // Where the two sources' distances meet at the sheet's edge the heat method rounds the crease
+  // (2.8% of the size there, tested at 3%).
+  EXPECT_LT(worst_on_plane({point}), 0.03f * 2.0f);
+
+  const float r = 1.5f, rim = 0.6f;  // the cap within 0.6 rad of the pole
+  const mesh::TriangleMesh sphere = testing::icosphere(5, r);
+  const Vec3f pole = vec3(0.0f, 0.0f, r);
+  const auto angle = [&](const Vec3f& p) { return std::acos(std::clamp(dot(p, pole) / (r * r), -1.0f, 1.0f)); };
+  std::vector<bool> cap(sphere.positions.size());
+  for (std::size_t i = 0; i < cap.size(); ++i) cap[i] = angle(sphere.positions[i]) <= rim;
+  const std::vector<float> s = geodesic_distance(sphere, {}, cap);
+  ASSERT_EQ(s.size(), sphere.positions.size());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    worst = std::max(worst, std::abs(s[i] - r * std::max(0.0f, angle(sphere.positions[i]) - rim)));
+  EXPECT_LT(worst, 0.02f * std::numbers::pi_v<float> * r) << "largest error " << worst;
+  EXPECT_TRUE(geodesic_distance(sphere, {}, std::vector<bool>(sphere.positions.size(), false)).empty());
+}
+
+// A sheet's boundary bends the distance less with the mean of the two boundary conditions: from
+// a source near one corner, the far corner is within 1.5% of the size.
+TEST(Geodesic, SheetsFarCornerFromANearCorner) {
+  const mesh::TriangleMesh plane = testing::sheet(80, 2.0f);
+  const Vec3f source = vec3(1.8f, 0.2f, 0.0f);
+  const std::vector<float> d = geodesic_distance(plane, {source});
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < d.size(); ++i) worst = std::max(worst, std::abs(d[i] - length(plane.positions[i] - source)));
+  EXPECT_LT(worst, 0.015f * 2.0f) << "largest error " << worst;
+}
+
 TEST(Geodesic, PiecesNoSourceReachesAreMinusOne) {
   const mesh::TriangleMesh two = testing::two_sheets(10, 1.0f, 0.5f);
   const std::vector<float> d = geodesic_distance(two, {vec3(0.5f, 0.5f, 0.0f)});

@@ -5,8 +5,10 @@
 #include "cli/noise_options.h"
 #include "proctex/base/error.h"
 #include "proctex/base/transform.h"
+#include "proctex/mesh/normals.h"
 #include "proctex/surface/curvature.h"
 #include "proctex/surface/geodesic.h"
+#include "proctex/texture/region.h"
 
 namespace proctex::cli {
 
@@ -30,13 +32,25 @@ surface::FieldRequest parse_field(const std::string& text) {
   return field;
 }
 
-std::vector<Vec3f> parse_geodesic_sources(const std::vector<std::string>& texts) {
-  std::vector<Vec3f> sources;
+GeodesicSources parse_geodesic_sources(const std::vector<std::string>& texts) {
+  GeodesicSources sources;
   for (const std::string& text : texts) {
+    if (text.ends_with(".ptl")) {
+      if (!std::filesystem::is_regular_file(text))
+        throw UserError("--geodesic-from " + text + ": region texture not found: '" + text + "'");
+      sources.regions.push_back(text);
+      continue;
+    }
     const std::vector<float> xyz = parse_floats("--geodesic-from", text, 3, 3);
-    sources.push_back(vec3(xyz[0], xyz[1], xyz[2]));
+    sources.points.push_back(vec3(xyz[0], xyz[1], xyz[2]));
   }
   return sources;
+}
+
+std::vector<bool> geodesic_region(const mesh::TriangleMesh& mesh, const std::vector<std::string>& regions) {
+  if (regions.empty()) return {};
+  const std::vector<Vec3f> normals = mesh.normals.size() == mesh.positions.size() ? mesh.normals : mesh::smooth_normals(mesh);
+  return texture::texture_region(regions, mesh.positions, normals);
 }
 
 surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,
@@ -49,8 +63,13 @@ surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,
   if (curvature) geometry.curvature = surface::vertex_curvature(mesh, {.scale = curvature_scale});
   if (geodesic) {
     if (geodesic_from.empty())
-      throw UserError(owner + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z");
-    geometry.geodesic = surface::geodesic_distance(mesh, parse_geodesic_sources(geodesic_from));
+      throw UserError(owner + ": the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z "
+                              "or --geodesic-from REGION.ptl");
+    const GeodesicSources sources = parse_geodesic_sources(geodesic_from);
+    geometry.geodesic = surface::geodesic_distance(mesh, sources.points, geodesic_region(mesh, sources.regions));
+    if (geometry.geodesic.empty())
+      throw UserError(owner + ": the geodesic distance has no source on the surface (" +
+                      (mesh.triangles.empty() ? std::string("it has no faces") : "the region textures mark no vertex") + ")");
   }
   return geometry;
 }

@@ -16,8 +16,19 @@ namespace proctex::cli {
 // INPUT defaults to PROPERTY. UserError naming --field for a malformed value or a missing file.
 surface::FieldRequest parse_field(const std::string& text);
 
-// Each --geodesic-from X,Y,Z as a point. UserError naming the option for a malformed one.
-std::vector<Vec3f> parse_geodesic_sources(const std::vector<std::string>& texts);
+// The geodesic distance's sources: each --geodesic-from X,Y,Z a point, each --geodesic-from
+// REGION.ptl a texture marking a region (texture/region.h).
+struct GeodesicSources {
+  std::vector<Vec3f> points;
+  std::vector<std::string> regions;  // paths of PTL textures
+};
+
+// UserError naming the option for a malformed point or a missing texture.
+GeodesicSources parse_geodesic_sources(const std::vector<std::string>& texts);
+
+// Whether each of the mesh's vertices is in one of the regions (texture/region.h; empty when
+// there are none), at the mesh's normals or its smooth ones.
+std::vector<bool> geodesic_region(const mesh::TriangleMesh& mesh, const std::vector<std::string>& regions);
 
 // The curvature (averaged over `curvature_scale`) and geodesic distance at the mesh's vertices,
 // as far as `inputs` read them. UserError starting with `owner` when the texture reads the

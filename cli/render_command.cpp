@@ -55,7 +55,9 @@ render::Scene texture_scene(const RenderArgs& a) {
   if (a.curvature_scale < 0.0f || !std::isfinite(a.curvature_scale))
     throw UserError("--curvature-scale: expected a distance >= 0, got " + std::to_string(a.curvature_scale));
   scene.objects[0].curvature_scale = a.curvature_scale;
-  scene.objects[0].geodesic_sources = parse_geodesic_sources(a.geodesic_from);
+  GeodesicSources sources = parse_geodesic_sources(a.geodesic_from);
+  scene.objects[0].geodesic_sources = std::move(sources.points);
+  scene.objects[0].geodesic_regions = std::move(sources.regions);
   return scene;
 }
 

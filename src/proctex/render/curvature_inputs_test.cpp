@@ -243,8 +243,8 @@ TEST_F(CurvatureInputs, GeodesicOnAPlaneIsStraightAndACylinderIsMeasuredOnItsTes
   tube.objects[0].geodesic_sources = {vec3(0.0f, 0.2f, -0.8f)};  // facing the camera
   int side = 0;
   for (const auto& [d, p] : geodesic_pixels(tube)) {
-    // Away from the caps and the rims: the tessellation's side and caps are separate pieces
-    // there, and the heat method is a few percent short next to a boundary.
+    // Away from the caps and the sharp rims, where paths over a cap are shorter and the heat
+    // method rounds the crease.
     if (std::abs(p[1]) > 0.6f) continue;
     const float around = 0.8f * std::abs(std::atan2(p[0], -p[2]));
     const float exact = std::hypot(around, p[1] - 0.2f);
@@ -254,6 +254,45 @@ TEST_F(CurvatureInputs, GeodesicOnAPlaneIsStraightAndACylinderIsMeasuredOnItsTes
   EXPECT_GT(side, 100);
 }
 
+// Sources given as a region by a texture: a cap around an axis, on the analytic sphere (measured
+// on its tessellation) and on an icosphere mesh; the distance is the great-circle distance to
+// the cap's rim, within 2% of the half circumference, and 0 inside.
+TEST_F(CurvatureInputs, GeodesicFromARegionIsTheDistanceToItsRim) {
+  std::ofstream(texture_) << kGeodesic;
+  const float r = 1.5f, rim = 0.5f;
+  const Vec3f axis = normalize(vec3(0.3f, 1.0f, -0.6f));
+  const std::string region = (dir_ / "cap.ptl").string();
+  std::ofstream(region) << "varying vec3 P;\nuniform vec3 Axis = vec3(" << axis[0] << ", " << axis[1] << ", " << axis[2]
+                        << ");\nvoid main() { gl_FragColor = vec4(vec3(step(" << std::cos(rim)
+                        << ", dot(normalize(P), Axis))), 1.0); }\n";
+  const auto to_rim = [&](const Vec3f& p) {
+    return r * std::max(0.0f, std::acos(std::clamp(dot(normalize(p), axis), -1.0f, 1.0f)) - rim);
+  };
+  Shape sphere;
+  sphere.radius = r;
+  for (Scene scene : {scene_of(sphere), scene_of(mesh_shape(surface::testing::icosphere(5, r), "sphere.obj"))}) {
+    scene.objects[0].geodesic_regions = {region};
+    const auto pixels = geodesic_pixels(scene);
+    ASSERT_GT(pixels.size(), 500u);
+    int inside = 0;
+    for (const auto& [d, p] : pixels) {
+      EXPECT_NEAR(d, to_rim(p), 0.02f * std::numbers::pi_v<float> * r) << "at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+      inside += to_rim(p) == 0.0f;
+    }
+    EXPECT_GT(inside, 50);
+  }
+  // A region no point of the surface is in is an error saying so.
+  std::ofstream(region) << "void main() { gl_FragColor = vec4(0.0); }\n";
+  Scene none = scene_of(sphere);
+  none.objects[0].geodesic_regions = {region};
+  try {
+    render(none);
+    ADD_FAILURE() << "rendered";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("its region textures mark no point of the surface"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(CurvatureInputs, GeodesicWithoutSourcesIsAnErrorSayingHowToGiveThem) {
   std::ofstream(texture_) << kGeodesic;
   Shape sphere;
@@ -261,7 +300,8 @@ TEST_F(CurvatureInputs, GeodesicWithoutSourcesIsAnErrorSayingHowToGiveThem) {
     render(scene_of(sphere));
     ADD_FAILURE() << "rendered";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find("no sources for it (give --geodesic-from X,Y,Z or geodesic_from"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("no sources for it (give --geodesic-from X,Y,Z or REGION.ptl, or geodesic_from"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -87,6 +87,9 @@ struct Object {
   // Where the texture's `in float geodesic;` is 0: points on (or near) the surface, in object
   // space (a fitted mesh's: in the file's coordinates).
   std::vector<Vec3f> geodesic_sources;
+  // And regions where it is 0: paths of PTL textures marking them (texture/region.h), shaded at
+  // the same coordinates.
+  std::vector<std::string> geodesic_regions;
 };
 
 struct Background {

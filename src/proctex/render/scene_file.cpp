@@ -495,10 +495,16 @@ class SceneReader {
     read_optional(table, prefix, "curvature_scale", object.curvature_scale, kNonNegative);
     if (const toml::node* node = table.get("geodesic_from")) {
       const std::string key = prefix + ".geodesic_from";
-      const toml::array* points = node->as_array();
-      if (!points || points->empty() || points->size() > 10000)
-        fail(*node, key, "expected an array of points [[x, y, z], ...], 1 to 10000 of them");
-      for (std::size_t i = 0; i < points->size(); ++i) object.geodesic_sources.push_back(read_vec3((*points)[i], index_key(key, i)));
+      const toml::array* sources = node->as_array();
+      if (!sources || sources->empty() || sources->size() > 10000)
+        fail(*node, key, "expected an array of points [[x, y, z], ...] and region textures \"REGION.ptl\", 1 to 10000 of them");
+      for (std::size_t i = 0; i < sources->size(); ++i) {
+        const toml::node& source = (*sources)[i];
+        if (source.is_string())
+          object.geodesic_regions.push_back(read_file(source, index_key(key, i)));
+        else
+          object.geodesic_sources.push_back(read_vec3(source, index_key(key, i)));
+      }
     }
     return object;
   }

@@ -10,6 +10,11 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
+// The angle of a turn's fraction u, 0 at u = 1 as at u = 0: a closed seam's two columns of
+// vertices then lie at exactly the same points, which welding (surface/weld.h) joins; 2 pi in
+// floats would leave a crack of 1e-7 that the geodesic distance cannot cross.
+float turn(float u) { return u >= 1.0f ? 0.0f : 2.0f * kPi * u; }
+
 // A (cols + 1) x (rows + 1) grid of vertices from a parametric surface over [0, 1]^2.
 void grid(mesh::TriangleMesh& m, int cols, int rows,
           const std::function<void(float, float, Vec3f&, Vec3f&)>& surface) {
@@ -50,8 +55,9 @@ mesh::TriangleMesh tessellate(const Shape& shape, int resolution) {
     case Shape::Kind::Sphere: {
       const float r = shape.radius;
       grid(m, n, n / 2, [r](float u, float v, Vec3f& p, Vec3f& nn) {
-        const float phi = 2.0f * kPi * u, theta = kPi * v;  // from the south pole up
-        nn = vec3(std::sin(theta) * std::cos(phi), -std::cos(theta), std::sin(theta) * std::sin(phi));
+        const float phi = turn(u), theta = kPi * v;  // from the south pole up
+        const float ring = v >= 1.0f ? 0.0f : std::sin(theta);  // the north pole exactly one point
+        nn = vec3(ring * std::cos(phi), v >= 1.0f ? 1.0f : -std::cos(theta), ring * std::sin(phi));
         p = nn * r;
       });
       break;
@@ -59,7 +65,7 @@ mesh::TriangleMesh tessellate(const Shape& shape, int resolution) {
     case Shape::Kind::Torus: {
       const float big = shape.radius, small = shape.minor_radius;
       grid(m, n, std::max(8, n / 2), [big, small](float u, float v, Vec3f& p, Vec3f& nn) {
-        const float a = 2.0f * kPi * u, b = 2.0f * kPi * v;
+        const float a = turn(u), b = turn(v);
         const Vec3f ring = vec3(std::cos(a), 0.0f, std::sin(a));
         nn = ring * std::cos(b) + vec3(0.0f, std::sin(b), 0.0f);
         p = ring * big + nn * small;
@@ -69,13 +75,17 @@ mesh::TriangleMesh tessellate(const Shape& shape, int resolution) {
     case Shape::Kind::Cylinder: {
       const float r = shape.radius, h = shape.height / 2.0f;
       grid(m, n, std::max(4, n / 4), [r, h](float u, float v, Vec3f& p, Vec3f& nn) {
-        const float a = 2.0f * kPi * u;
+        const float a = turn(u);
         nn = vec3(std::cos(a), 0.0f, std::sin(a));
         p = nn * r + vec3(0.0f, -h + 2.0f * h * v, 0.0f);
       });
+      // The caps' rims at exactly the side's rim points (the bottom one turning the other way,
+      // so that it faces down, through the side's columns in reverse), so that the cylinder is
+      // one closed surface once welded.
       for (float side : {-1.0f, 1.0f})
-        grid(m, n, 4, [r, h, side](float u, float v, Vec3f& p, Vec3f& nn) {
-          const float a = 2.0f * kPi * u * side;
+        grid(m, n, 4, [r, h, side, n](float u, float v, Vec3f& p, Vec3f& nn) {
+          const float column = side > 0.0f ? u : std::round((1.0f - u) * static_cast<float>(n)) / static_cast<float>(n);
+          const float a = turn(column);
           nn = vec3(0.0f, side, 0.0f);
           p = vec3(std::cos(a) * r * v, side * h, std::sin(a) * r * v);
         });

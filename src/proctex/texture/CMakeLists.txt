@@ -10,6 +10,7 @@ add_library(proctex_texture
   tiled_texture_writer.cpp
   parameters.cpp
   points.cpp
+  region.cpp
   probe.cpp
   trace.cpp
   texture.cpp

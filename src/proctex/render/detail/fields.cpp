@@ -3,27 +3,51 @@
 #include "proctex/base/error.h"
 #include "proctex/render/lathe.h"
 #include "proctex/render/tessellate.h"
+#include "proctex/mesh/normals.h"
 #include "proctex/surface/geodesic.h"
+#include "proctex/texture/region.h"
 
 namespace proctex::render::detail {
 
 namespace {
 
-// The geodesic distance from the object's sources: closed forms on spheres and planes, the heat
-// method on triangles, and on other shapes on their tessellation, looked up by position.
+// The triangles' vertices in the region textures of the object, shaded where its own texture
+// is: at the rest points of a deformed object, in a fitted mesh's file coordinates.
+std::vector<bool> vertex_region(const PreparedObject& object, const Object& source) {
+  if (source.geodesic_regions.empty()) return {};
+  std::vector<Vec3f> points = object.rest;
+  if (points.empty())
+    for (const Vec3f& p : object.mesh.positions) points.push_back((p - object.fit_offset) * (1.0f / object.fit_scale));
+  const std::vector<Vec3f> normals =
+      object.mesh.normals.size() == object.mesh.positions.size() ? object.mesh.normals : mesh::smooth_normals(object.mesh);
+  return texture::texture_region(source.geodesic_regions, points, normals);
+}
+
+void check_reached(const std::vector<float>& distance, const Object& source, const std::string& owner) {
+  if (!distance.empty()) return;
+  throw UserError(owner + (source.geodesic_regions.empty() ? ": the mesh has no faces to measure a geodesic distance on"
+                                                           : ": the geodesic distance has no source: its region textures mark no point of the surface"));
+}
+
+// The geodesic distance from the object's sources: closed forms on spheres and planes from
+// points, the heat method on triangles, and on other shapes (or from regions) on their
+// tessellation, looked up by position.
 void prepare_geodesic(PreparedObject& object, const Object& source, const std::string& owner) {
-  if (source.geodesic_sources.empty())
+  if (source.geodesic_sources.empty() && source.geodesic_regions.empty())
     throw UserError(owner + ": the texture reads the geodesic distance, but the object has no sources for it "
-                            "(give --geodesic-from X,Y,Z or geodesic_from = [[x, y, z]])");
+                            "(give --geodesic-from X,Y,Z or REGION.ptl, or geodesic_from = [[x, y, z]] or [\"REGION.ptl\"])");
   for (const Vec3f& s : source.geodesic_sources) object.geodesic_sources.push_back(s * object.fit_scale + object.fit_offset);
   if (object.triangles) {
-    object.vertex_geodesic = surface::geodesic_distance(object.mesh, object.geodesic_sources);
-    if (object.vertex_geodesic.empty()) throw UserError(owner + ": the mesh has no faces to measure a geodesic distance on");
+    object.vertex_geodesic = surface::geodesic_distance(object.mesh, object.geodesic_sources, vertex_region(object, source));
+    check_reached(object.vertex_geodesic, source, owner);
     return;
   }
-  if (shape_geodesic(source.shape, vec3(0.0f, 0.0f, 0.0f), object.geodesic_sources)) return;
+  if (source.geodesic_regions.empty() && shape_geodesic(source.shape, vec3(0.0f, 0.0f, 0.0f), object.geodesic_sources)) return;
   mesh::TriangleMesh tessellated = tessellate(source.shape, 192);
-  std::vector<float> distance = surface::geodesic_distance(tessellated, object.geodesic_sources);
+  std::vector<float> distance = surface::geodesic_distance(
+      tessellated, object.geodesic_sources,
+      texture::texture_region(source.geodesic_regions, tessellated.positions, tessellated.normals));
+  check_reached(distance, source, owner);
   double edges = 0.0;
   for (const auto& t : tessellated.triangles) edges += length(tessellated.positions[t[1]] - tessellated.positions[t[0]]);
   const float spacing = static_cast<float>(edges / static_cast<double>(std::max<std::size_t>(1, tessellated.triangles.size())));

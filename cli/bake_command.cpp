@@ -124,6 +124,8 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   options.time = a.time;
   options.max_iterations = a.max_iterations;
   options.reference = a.reference;
+  check_curvature_scale(a.curvature_scale);
+  parse_geodesic_sources(a.geodesic_from);  // malformed points and missing regions, before the mesh
   try {
     texture::check_atlas_options(options);
   } catch (const UserError& e) {
@@ -269,7 +271,7 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
   cmd->add_flag("--reference", a.reference, "use the scalar reference executor (slow)");
   cmd->add_option("--curvature-scale", a.curvature_scale,
                   "DISTANCE: with --mesh, the curvature inputs averaged over this radius (0: each vertex's ring)");
-  cmd->add_option("--geodesic-from", a.geodesic_from, "X,Y,Z: with --mesh, a source of the texture's `in float geodesic;`")
+  cmd->add_option("--geodesic-from", a.geodesic_from, "X,Y,Z or REGION.ptl: with --mesh, a source of the texture's `in float geodesic;` (a point or the region a texture marks)")
       ->allow_extra_args(false);
   cmd->add_flag("--trace", a.trace, "with --points: print each statement's value for the first point, by source line");
   cmd->add_option("--show", a.show,

@@ -1,5 +1,6 @@
 #include "cli/field_options.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli/noise_options.h"
@@ -51,6 +52,11 @@ std::vector<bool> geodesic_region(const mesh::TriangleMesh& mesh, const std::vec
   if (regions.empty()) return {};
   const std::vector<Vec3f> normals = mesh.normals.size() == mesh.positions.size() ? mesh.normals : mesh::smooth_normals(mesh);
   return texture::texture_region(regions, mesh.positions, normals);
+}
+
+void check_curvature_scale(float scale) {
+  if (!(scale >= 0.0f) || !std::isfinite(scale))
+    throw UserError("--curvature-scale: expected a distance >= 0, got " + std::to_string(scale));
 }
 
 surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,

@@ -30,6 +30,9 @@ GeodesicSources parse_geodesic_sources(const std::vector<std::string>& texts);
 // there are none), at the mesh's normals or its smooth ones.
 std::vector<bool> geodesic_region(const mesh::TriangleMesh& mesh, const std::vector<std::string>& regions);
 
+// UserError naming --curvature-scale unless it is a finite distance >= 0.
+void check_curvature_scale(float scale);
+
 // The curvature (averaged over `curvature_scale`) and geodesic distance at the mesh's vertices,
 // as far as `inputs` read them. UserError starting with `owner` when the texture reads the
 // distance and no --geodesic-from is given.

@@ -234,7 +234,7 @@ void add_rd_command(CLI::App& app) {
   cmd->add_option("--curvature-scale", a->curvature_scale,
                   "with --mesh: the radius the curvature inputs of --diffusion-map and --direction textures are averaged over");
   cmd->add_option("--geodesic-from", a->geodesic_from,
-                  "X,Y,Z, with --mesh: a source of the geodesic input of --diffusion-map and --direction textures")
+                  "X,Y,Z or REGION.ptl, with --mesh: a source of the geodesic input of --diffusion-map and --direction textures")
       ->allow_extra_args(false);
   add_compression_option(cmd, a->compression);
   cmd->add_option("JOB", a->job, "a job file (.toml) describing the run, e.g. a cascade in stages (docs/rd.md)");

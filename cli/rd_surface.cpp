@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli/cell_textures.h"
+#include "cli/field_options.h"
 #include "cli/noise_options.h"
 #include "cli/progress.h"
 #include "cli/texture_loading.h"
@@ -82,6 +83,8 @@ void run_rd_surface(const RdArgs& a, rd::Model& model) {
   if (!a.anisotropy.empty() && a.direction.empty())
     throw UserError("--anisotropy on a mesh scales diffusion along and across a direction field: give --direction too");
   if (a.frames < 0) throw UserError("--frames " + std::to_string(a.frames) + ": must not be negative");
+  check_curvature_scale(a.curvature_scale);
+  parse_geodesic_sources(a.geodesic_from);  // malformed points and missing regions, before the cells
   const std::size_t shown = shown_species(a, model);
   if (a.init != "random" && a.init != "spot")
     throw UserError("--init " + a.init + ": a start from an image needs a grid; on a mesh use random or spot");

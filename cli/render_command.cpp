@@ -52,8 +52,7 @@ std::string lower_extension(const std::filesystem::path& p) {
 render::Scene texture_scene(const RenderArgs& a) {
   render::Scene scene = render::object_scene(a.input, a.object, a.settings);
   for (const std::string& text : a.fields) scene.objects[0].fields.push_back(parse_field(text));
-  if (a.curvature_scale < 0.0f || !std::isfinite(a.curvature_scale))
-    throw UserError("--curvature-scale: expected a distance >= 0, got " + std::to_string(a.curvature_scale));
+  check_curvature_scale(a.curvature_scale);
   scene.objects[0].curvature_scale = a.curvature_scale;
   GeodesicSources sources = parse_geodesic_sources(a.geodesic_from);
   scene.objects[0].geodesic_sources = std::move(sources.points);
@@ -221,7 +220,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--curvature-scale", a->curvature_scale,
                   "DISTANCE: meshes' curvature inputs averaged over this radius, in the file's units (0: each vertex's ring)");
   cmd->add_option("--geodesic-from", a->geodesic_from,
-                  "X,Y,Z: a source of the texture's `in float geodesic;` (repeatable; a mesh's in its file's coordinates)")
+                  "X,Y,Z or REGION.ptl: a source of the texture's `in float geodesic;`, a point or the region a texture marks "
+                  "(repeatable; a mesh's in its file's coordinates)")
       ->allow_extra_args(false);
   cmd->add_option("--threads", a->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--max-depth", a->max_depth, "reflection and refraction bounces");

@@ -30,6 +30,8 @@ struct SynthArgs {
   std::string mesh, direction = "along-y", stages;
   bool passes_given = false, similar_given = false;  // their defaults differ on a mesh
   std::size_t vertices = 64000;
+  float curvature_scale = 0.0f;
+  std::vector<std::string> geodesic_from;
 };
 
 std::vector<std::string> split_commas(const std::string& text) {
@@ -77,6 +79,8 @@ void run_synth_on_mesh(const SynthArgs& a) {
   s.output = a.output;
   s.stages = a.stages;
   s.vertices = a.vertices;
+  s.curvature_scale = a.curvature_scale;
+  s.geodesic_from = a.geodesic_from;
   s.levels = a.options.levels > 0 ? a.options.levels : 4;
   s.neighbourhood = a.options.neighbourhood > 0 ? a.options.neighbourhood : 5;
   if (a.passes_given) s.passes = a.options.passes;
@@ -92,6 +96,8 @@ void run_synth_on_mesh(const SynthArgs& a) {
 void run_synth(SynthArgs& a) {
   if (!a.mesh.empty()) return run_synth_on_mesh(a);
   if (!a.stages.empty()) throw UserError("--stages shows the levels of a synthesis on a mesh: give --mesh MESH too");
+  if (a.curvature_scale != 0.0f || !a.geodesic_from.empty())
+    throw UserError("--curvature-scale and --geodesic-from are for a --direction texture on a mesh: give --mesh MESH too");
   if (a.size.empty()) throw UserError("give --size WxH (or --mesh MESH to grow the texture on a surface)");
   synth::SynthOptions& o = a.options;
   const Size size = parse_size("--size", a.size);
@@ -144,6 +150,11 @@ void add_synth_command(CLI::App& app) {
                   "on a mesh: the field the exemplar's x follows: along-x|y|z, around-x|y|z, KEYS.toml "
                   "([[key]] position, direction) or TEX.ptl (out vec3 direction)")
       ->capture_default_str();
+  cmd->add_option("--curvature-scale", a->curvature_scale,
+                  "on a mesh: the radius a --direction texture's curvature inputs are averaged over (0: each vertex's ring)");
+  cmd->add_option("--geodesic-from", a->geodesic_from,
+                  "X,Y,Z or REGION.ptl, on a mesh: a source of a --direction texture's `in float geodesic;`")
+      ->allow_extra_args(false);
   cmd->add_option("--method", a->method, "coherence (fast, the default) or wei-levoy (the reference)")
       ->capture_default_str();
   cmd->add_option("--stages", a->stages,

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "cli/cell_textures.h"
+#include "cli/field_options.h"
 #include "cli/progress.h"
 #include "cli/texture_loading.h"
 #include "cli/rd_surface.h"
@@ -121,6 +122,8 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
   hierarchy_options.seed = a.seed;
   hierarchy_options.threads = a.threads;
   surface::check_hierarchy_options(hierarchy_options);
+  check_curvature_scale(a.curvature_scale);
+  parse_geodesic_sources(a.geodesic_from);
   const bool keys_file = a.direction.ends_with(".toml");
   if (!keys_file && !a.direction.ends_with(".ptl") && !a.direction.ends_with(".ir")) check_direction_preset(a.direction);
   const std::vector<surface::DirectionKey> keys = keys_file ? read_keys(a.direction) : std::vector<surface::DirectionKey>{};
@@ -138,7 +141,7 @@ void run_synth_surface(const SurfaceSynthArgs& a) {
 
   const surface::PointHierarchy hierarchy = surface::build_hierarchy(surface, hierarchy_options);
   const double points_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::vector<Vec3f> guide = keys_file ? std::vector<Vec3f>{} : direction_field(a.direction, hierarchy.levels[0], a.threads, {&surface, 0.0f, {}});
+  const std::vector<Vec3f> guide = keys_file ? std::vector<Vec3f>{} : direction_field(a.direction, hierarchy.levels[0], a.threads, {&surface, a.curvature_scale, a.geodesic_from});
   const auto field = surface::hierarchy_directions(hierarchy, keys, guide, 40, a.threads);
   const auto sweep = surface::sweep_distances(hierarchy, field, 60, a.threads);
 

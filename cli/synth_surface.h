@@ -3,6 +3,7 @@
 // (Turk 2001; synth/surface_synthesis.h), written as coloured points with their neighbour graph.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "proctex/synth/synthesis.h"
 
@@ -17,6 +18,9 @@ struct SurfaceSynthArgs {
   int levels = 4, neighbourhood = 5, passes = 1, similar = 8, threads = 0;
   synth::Search search = synth::Search::tree;
   std::uint64_t seed = 1;
+  // A --direction texture's curvature and geodesic inputs (cell_textures.h).
+  float curvature_scale = 0.0f;
+  std::vector<std::string> geodesic_from;
 };
 
 void run_synth_surface(const SurfaceSynthArgs& args);

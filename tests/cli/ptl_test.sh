@@ -320,6 +320,31 @@ PY
 expect_error 2 "the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z" \
   bake "$dir/atlas_inputs.ptl" --mesh "$ball" --size 16x8 -o "$dir/out/x.png"
 
+# From a region a texture marks: the cap within 0.53 rad of the north pole, whose last ring of
+# the ball's vertices (24 rings) is at pi/6; acos(y) - pi/6 outside, 0 inside.
+printf 'varying vec3 P;\nvoid main() { gl_FragColor = vec4(vec3(step(0.8628070, P.y)), 1.0); }\n' >"$dir/cap.ptl"
+"$proctex" bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from "$dir/cap.ptl" --size 128x64 --gutter 0 \
+  -o "$dir/atlas_region.npy" 2>/dev/null || fail "bake --mesh with --geodesic-from a region texture"
+/usr/bin/python3 - "$dir/atlas_region.npy" <<'PY' || fail "the distance from the region is off"
+import sys, numpy as np
+a = np.load(sys.argv[1]); m = a[..., 3] > 0.5
+g, y = a[..., 0][m], a[..., 2][m]
+exact = np.maximum(0, np.arccos(np.clip(y, -1, 1)) - np.pi / 6)
+assert np.abs(g - exact).max() < 0.02 * np.pi, np.abs(g - exact).max()
+assert (g[y > 0.9] == 0).all()
+PY
+printf 'void main() { gl_FragColor = vec4(0.0); }\n' >"$dir/nowhere.ptl"
+expect_error 2 "the geodesic distance has no source on the surface (the region textures mark no vertex)" \
+  bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from "$dir/nowhere.ptl" --size 16x8 -o "$dir/out/x.png"
+expect_error 2 "--geodesic-from $dir/missing.ptl: region texture not found" \
+  bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from "$dir/missing.ptl" --size 16x8 -o "$dir/out/x.png"
+printf 'in float curvature;\nvoid main() { gl_FragColor = vec4(curvature); }\n' >"$dir/region_reads.ptl"
+expect_error 2 "a region texture is given by P and N only, but it reads the surface input 'curvature'" \
+  bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from "$dir/region_reads.ptl" --size 16x8 -o "$dir/out/x.png"
+printf 'void main() { gl_FragColor = vec4(nope); }\n' >"$dir/region_bad.ptl"
+expect_failure 2 "region_bad.ptl: the region texture does not compile" \
+  bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from "$dir/region_bad.ptl" --size 16x8 -o "$dir/out/x.png"
+
 # Shadertoy's iChannelResolution follows the images bound to the channels (0 where none is).
 cat >"$dir/channels.glsl" <<'EOF2'
 void mainImage(out vec4 c, in vec2 f) {

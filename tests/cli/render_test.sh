@@ -189,6 +189,23 @@ image_vase() {
 }
 spawn image_vase
 
+# Geodesic sources as a region a texture marks, from the command line: the cap above y = 0.9 of
+# the sphere (radius 1) is 0 and the distance grows away from it; a region marking nothing, and
+# a region file that is not there, are errors.
+printf 'in float geodesic;\nvoid main() { gl_FragColor = vec4(vec3(geodesic), 1.0); }\n' >"$root/geodesic.ptl"
+printf 'varying vec3 P;\nvoid main() { gl_FragColor = vec4(vec3(step(0.9, P.y)), 1.0); }\n' >"$root/cap.ptl"
+printf 'void main() { gl_FragColor = vec4(0.0); }\n' >"$root/nowhere.ptl"
+geodesic_region() {
+  "$proctex" render "$root/geodesic.ptl" --object sphere --geodesic-from "$root/cap.ptl" --size 32x32 -o "$dir/g.png" \
+    2>"$dir/log" || fail "render with --geodesic-from a region texture: $(cat "$dir/log")"
+  is_png "$dir/g.png" || fail "render --geodesic-from REGION.ptl wrote nothing"
+}
+spawn geodesic_region
+spawn expect_error 2 "the geodesic distance has no source: its region textures mark no point of the surface" \
+  render "$root/geodesic.ptl" --object sphere --geodesic-from "$root/nowhere.ptl" -o $o
+spawn expect_error 2 "--geodesic-from $root/gone.ptl: region texture not found" \
+  render "$root/geodesic.ptl" --object sphere --geodesic-from "$root/gone.ptl" -o $o
+
 wait
 for ((k = 1; k <= started; k++)); do
   cat "$root/job$k/report"

@@ -193,6 +193,23 @@ synth_error "\-\-vertices 200 over 4 levels leaves 3 points" "$bricks" --mesh "$
 synth_error "missing.obj" "$bricks" --mesh "$dir/missing.obj" -o "$dir/out/x.ply"
 synth_error "marble.ptl: a direction field needs the texture to write" "$bricks" --mesh "$ball" \
   --direction "$examples/textures/marble.ptl" -o "$dir/out/x.ply"
+# A direction texture that reads the geodesic distance and the curvature: it needs the sources,
+# and with them (a point, or a region texture) the field turns where the distance passes 1.
+printf 'in float geodesic;\nin float curvature;\nout vec3 direction;\nvoid main() { direction = geodesic < 1.0 ? vec3(curvature, 0.0, 0.0) : vec3(0.0, 1.0, 0.0); }\n' \
+  >"$dir/geodesic_dir.ptl"
+synth_error "the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z" "$bricks" --mesh "$ball" \
+  --vertices 1000 --levels 2 --direction "$dir/geodesic_dir.ptl" -o "$dir/out/x.ply"
+synth_error "\-\-curvature-scale: expected a distance >= 0, got -1" "$bricks" --mesh "$ball" --curvature-scale -1 \
+  --direction "$dir/geodesic_dir.ptl" -o "$dir/out/x.ply"
+synth_error "\-\-curvature-scale and \-\-geodesic-from are for a \-\-direction texture on a mesh" "$bricks" --size 64x64 \
+  --geodesic-from 0,1,0 -o "$dir/out/x.png"
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction "$dir/geodesic_dir.ptl" --geodesic-from 0,1,0 \
+  -o "$dir/from_point.ply" 2>"$dir/stderr" || fail "synth --mesh with a geodesic direction texture: $(cat "$dir/stderr")"
+printf 'varying vec3 P;\nvoid main() { gl_FragColor = vec4(vec3(step(0.99, P.y)), 1.0); }\n' >"$dir/pole.ptl"
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction "$dir/geodesic_dir.ptl" --geodesic-from "$dir/pole.ptl" \
+  --curvature-scale 0.2 -o "$dir/from_region.ply" 2>"$dir/stderr" || fail "synth --mesh --geodesic-from REGION.ptl: $(cat "$dir/stderr")"
+"$proctex" synth "$bricks" --mesh "$ball" --vertices 1000 --levels 2 --direction along-y -o "$dir/along_y.ply" 2>/dev/null
+cmp -s "$dir/from_point.ply" "$dir/along_y.ply" && fail "the geodesic direction texture changed nothing"
 synth_error "\-\-neighbourhood 4: give an odd size from 3 to 15 on a surface" "$bricks" --mesh "$ball" \
   --neighbourhood 4 -o "$dir/out/x.ply"
 synth_error "give \-\-size WxH" "$bricks" -o "$dir/out/x.png"

@@ -290,6 +290,21 @@ TEST_F(SceneFileFiles, SurfaceFieldsAreReadWithTheirOrigins) {
             path + ":4:16: objects[0].fields.b: file not found: '" + in_dir("scenes/gone.ply") + "'");
 }
 
+TEST_F(SceneFileFiles, GeodesicSourcesArePointsAndRegionTextures) {
+  std::ofstream(dir_ / "textures" / "cap.ptl") << "// placeholder\n";
+  const Scene scene = parse_scene(
+      "[[objects]]\nshape = \"sphere\"\ngeodesic_from = [[0, 1, 0], \"../textures/cap.ptl\", [1, 0, 0]]\n", scene_path());
+  ASSERT_EQ(scene.objects[0].geodesic_sources.size(), 2u);
+  expect_near(scene.objects[0].geodesic_sources[1], vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(scene.objects[0].geodesic_regions, std::vector<std::string>{in_dir("textures/cap.ptl")});
+  const std::string path = scene_path().string();
+  EXPECT_EQ(error_of([&] { parse_scene("[[objects]]\nshape = \"sphere\"\ngeodesic_from = [\"gone.ptl\"]\n", scene_path()); }),
+            path + ":3:18: objects[0].geodesic_from[0]: file not found: '" + in_dir("scenes/gone.ptl") + "'");
+  EXPECT_EQ(error_of([&] { parse_scene("[[objects]]\nshape = \"sphere\"\ngeodesic_from = 3\n", scene_path()); }),
+            path + ":3:17: objects[0].geodesic_from: expected an array of points [[x, y, z], ...] and region textures "
+                   "\"REGION.ptl\", 1 to 10000 of them");
+}
+
 TEST(SceneFileLoad, UnreadableFileIsAUserError) {
   EXPECT_EQ(error_of([] { load_scene("/nonexistent/scene.toml"); }),
             "/nonexistent/scene.toml: cannot open: No such file or directory");

@@ -73,6 +73,7 @@ surface::MeshGeometry mesh_geometry(const mesh::TriangleMesh& mesh,
                               "or --geodesic-from REGION.ptl");
     const GeodesicSources sources = parse_geodesic_sources(geodesic_from);
     geometry.geodesic = surface::geodesic_distance(mesh, sources.points, geodesic_region(mesh, sources.regions));
+    geometry.geodesic_dir = surface::geodesic_direction(mesh, geometry.geodesic);
     if (geometry.geodesic.empty())
       throw UserError(owner + ": the geodesic distance has no source on the surface (" +
                       (mesh.triangles.empty() ? std::string("it has no faces") : "the region textures mark no vertex") + ")");

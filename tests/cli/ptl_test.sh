@@ -334,6 +334,9 @@ assert np.abs(g - exact).max() < 0.02 * np.pi, np.abs(g - exact).max()
 assert (g[y > 0.9] == 0).all()
 PY
 printf 'void main() { gl_FragColor = vec4(0.0); }\n' >"$dir/nowhere.ptl"
+printf 'in float geodesic_dir;\nvoid main() { gl_FragColor = vec4(geodesic_dir); }\n' >"$dir/dir_float.ptl"
+expect_error 2 "the texture's input 'geodesic_dir' is a vec3, the direction away from the sources (in vec3 geodesic_dir;)" \
+  bake "$dir/dir_float.ptl" --mesh "$ball" --geodesic-from 0,1,0 --size 16x8 -o "$dir/out/x.png"
 expect_error 2 "the geodesic distance has no source on the surface (the region textures mark no vertex)" \
   bake "$dir/atlas_inputs.ptl" --mesh "$ball" --geodesic-from "$dir/nowhere.ptl" --size 16x8 -o "$dir/out/x.png"
 expect_error 2 "--geodesic-from $dir/missing.ptl: region texture not found" \

@@ -160,6 +160,10 @@ rd_dir="$(cd "$examples" && pwd)/rd"
 "$proctex" rd --mesh "$bunny" --cells 600 --steps 1500 --diffusion-map "$rd_dir/curvature_map.ptl:0.4,1.6" \
   -o "$dir/curvature.ply" 2>"$dir/log" || fail "rd --diffusion-map curvature_map.ptl: $(cat "$dir/log")"
 cmp -s "$dir/iso.ply" "$dir/principal.ply" && fail "the principal-direction field changed nothing"
+"$proctex" rd --model meinhardt --mesh "$bunny" --cells 600 --steps 1500 --direction "$rd_dir/from_source.ptl" \
+  --anisotropy 1.6,0.4 --geodesic-from -0.03,0.16,0 -o "$dir/from_source.ply" 2>"$dir/log" || fail "rd --direction from_source.ptl: $(cat "$dir/log")"
+cmp -s "$dir/iso.ply" "$dir/from_source.ply" && fail "the direction from the source changed nothing"
+cmp -s "$dir/principal.ply" "$dir/from_source.ply" && fail "the direction from the source is the principal direction"
 printf 'in float geodesic;\nout vec3 direction;\nvoid main() { direction = vec3(geodesic); }\n' >"$dir/geodesic_dir.ptl"
 expect_failure 2 "the texture reads the geodesic distance; give its sources with --geodesic-from X,Y,Z" \
   rd --mesh "$bunny" --cells 200 --steps 10 --direction "$dir/geodesic_dir.ptl" --anisotropy 1.6,0.4 -o "$dir/out/x.ply"

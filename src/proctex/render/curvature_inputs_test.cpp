@@ -254,6 +254,70 @@ TEST_F(CurvatureInputs, GeodesicOnAPlaneIsStraightAndACylinderIsMeasuredOnItsTes
   EXPECT_GT(side, 100);
 }
 
+// The direction away from the source, `in vec3 geodesic_dir;`: along the great circle on the
+// analytic sphere (exact), on an icosphere mesh (within 5 degrees, 0.3 rad or more from the
+// source and its antipode; nearer the source, where the distance is a cone on a few triangles,
+// up to 7), and from the source point on a plane.
+TEST_F(CurvatureInputs, GeodesicDirectionPointsAwayFromTheSource) {
+  std::ofstream(texture_) << "in vec3 geodesic_dir;\nvarying vec3 P;\nuniform int Mode = 0;\n"
+                              "void main() { gl_FragColor = vec4(Mode == 3 ? P : geodesic_dir, 1.0); }\n";
+  // Calls fn(direction, P) at each pixel that sees the object.
+  const auto for_each_pixel = [&](const Scene& scene, const auto& fn) {
+    for (const Pixel& px : pixels(scene))
+      fn(vec3(px.mode[0][0], px.mode[0][1], px.mode[0][2]), vec3(px.mode[3][0], px.mode[3][1], px.mode[3][2]));
+  };
+  const float r = 1.5f;
+  const Vec3f source = normalize(vec3(0.3f, 1.0f, -0.6f));
+  Shape sphere;
+  sphere.radius = r;
+  const Scene analytic = [&] {
+    Scene s = scene_of(sphere);
+    s.objects[0].geodesic_sources = {source * r};
+    return s;
+  }();
+  Scene meshed = scene_of(mesh_shape(surface::testing::icosphere(5, r), "sphere.obj"));
+  meshed.objects[0].geodesic_sources = {source * r};
+  const float cos5 = std::cos(5.0f * std::numbers::pi_v<float> / 180.0f);
+  for (const bool exact : {true, false}) {
+    int seen = 0;
+    for_each_pixel(exact ? analytic : meshed, [&](const Vec3f& dir, const Vec3f& p) {
+      const Vec3f a = normalize(p);
+      if (dot(a, source) > std::cos(0.3f) || dot(a, source) < -std::cos(0.3f)) return;
+      const Vec3f along = normalize(a * dot(a, source) - source);
+      EXPECT_GT(dot(dir, along), exact ? 0.99999f : cos5) << "at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+      ++seen;
+    });
+    EXPECT_GT(seen, 500);
+  }
+  Shape plane;
+  plane.kind = Shape::Kind::Plane;
+  plane.plane_size = 2.0f;
+  Scene flat = scene_of(plane);
+  flat.objects[0].geodesic_sources = {vec3(0.5f, 0.0f, -0.4f)};
+  for_each_pixel(flat, [&](const Vec3f& dir, const Vec3f& p) {
+    const Vec3f away = normalize(vec3(p[0] - 0.5f, 0.0f, p[2] + 0.4f));
+    EXPECT_GT(dot(dir, away), 0.99999f);
+  });
+  // A cylinder, measured on its tessellation: the unrolled straight line's direction, within 10
+  // degrees away from the source and the rims.
+  Shape cylinder;
+  cylinder.kind = Shape::Kind::Cylinder;
+  cylinder.radius = 0.8f;
+  cylinder.height = 2.0f;
+  Scene tube = scene_of(cylinder);
+  tube.objects[0].geodesic_sources = {vec3(0.0f, 0.2f, -0.8f)};
+  int side = 0;
+  for_each_pixel(tube, [&](const Vec3f& dir, const Vec3f& p) {
+    const float angle = std::atan2(p[0], -p[2]);  // from the source, around
+    if (std::abs(p[1]) > 0.6f || std::hypot(0.8f * angle, p[1] - 0.2f) < 0.3f) return;
+    const Vec3f around = vec3(std::cos(angle), 0.0f, std::sin(angle));
+    const Vec3f exact = normalize(around * (0.8f * angle) + vec3(0.0f, p[1] - 0.2f, 0.0f));
+    EXPECT_GT(dot(dir, exact), std::cos(10.0f * std::numbers::pi_v<float> / 180.0f)) << "at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+    ++side;
+  });
+  EXPECT_GT(side, 100);
+}
+
 // Sources given as a region by a texture: a cap around an axis, on the analytic sphere (measured
 // on its tessellation) and on an icosphere mesh; the distance is the great-circle distance to
 // the cap's rim, within 2% of the half circumference, and 0 inside.

@@ -252,4 +252,39 @@ std::vector<float> welded_distance(const mesh::TriangleMesh& mesh, const std::ve
 
 }  // namespace
 
+std::vector<Vec3f> geodesic_direction(const mesh::TriangleMesh& input, const std::vector<float>& distance) {
+  if (distance.size() != input.positions.size()) return {};
+  // On the welded mesh, so that a vertex on a uv seam sees the faces on both sides.
+  const WeldedMesh welded = weld(input);
+  const std::size_t n = welded.mesh.positions.size();
+  std::vector<float> d(n, -1.0f);
+  for (std::size_t v = 0; v < distance.size(); ++v) d[welded.remap[v]] = distance[v];
+  std::vector<Vector3d> gradient(n, Vector3d::Zero()), normal(n, Vector3d::Zero());
+  for (const Face& f : usable_faces(welded.mesh)) {
+    const Vector3d p[3] = {v3(welded.mesh.positions[f.v[0]]), v3(welded.mesh.positions[f.v[1]]), v3(welded.mesh.positions[f.v[2]])};
+    Vector3d g = Vector3d::Zero();
+    bool reached = true;
+    for (int k = 0; k < 3; ++k) {
+      const float dk = d[f.v[static_cast<std::size_t>(k)]];
+      reached = reached && dk >= 0.0f;
+      g += static_cast<double>(dk) * f.normal.cross(p[(k + 2) % 3] - p[(k + 1) % 3]);
+    }
+    for (std::uint32_t v : f.v) {
+      normal[v] += f.area * f.normal;
+      if (reached) gradient[v] += 0.5 * g;  // the area times the face's gradient g / (2 area)
+    }
+  }
+  std::vector<Vec3f> out(input.positions.size(), Vec3f{});
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const std::uint32_t w = welded.remap[v];
+    const double nl = normal[w].norm();
+    Vector3d g = gradient[w];
+    if (nl > 0.0) g -= normal[w] * (g.dot(normal[w]) / (nl * nl));
+    const double gl = g.norm();
+    // |g| is about the vertex's area where the distance is smooth; far less where ways cancel.
+    if (gl > 1e-3 * nl) out[v] = Vec3f{{float(g[0] / gl), float(g[1] / gl), float(g[2] / gl)}};
+  }
+  return out;
+}
+
 }  // namespace proctex::surface

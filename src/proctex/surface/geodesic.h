@@ -28,4 +28,10 @@ std::vector<float> geodesic_distance(const mesh::TriangleMesh& mesh, const std::
 std::vector<float> geodesic_distance(const mesh::TriangleMesh& mesh, const std::vector<Vec3f>& sources,
                                      const std::vector<bool>& region);
 
+// Per vertex, the unit direction in which `distance` (per vertex, as geodesic_distance gives it)
+// grows fastest along the surface: the way away from the sources. The area-weighted mean of the
+// gradients of the faces around the vertex, in its tangent plane; zero where a face's corner is
+// unreached, at a source and at the places (cut loci) where the ways cancel.
+std::vector<Vec3f> geodesic_direction(const mesh::TriangleMesh& mesh, const std::vector<float>& distance);
+
 }  // namespace proctex::surface

@@ -94,6 +94,43 @@ TEST(Geodesic, SheetsFarCornerFromANearCorner) {
   EXPECT_LT(worst, 0.015f * 2.0f) << "largest error " << worst;
 }
 
+// The direction away from the sources: on a plane from a point, (p - s) / |p - s|, within 8
+// degrees (the sheet's quads all split the same way, which bends gradients by up to 7 degrees
+// across the diagonal); on an icosphere along the great circle from the source, within 3 degrees
+// away from the source and its antipode, where the ways meet.
+TEST(Geodesic, DirectionPointsAwayFromTheSource) {
+  const mesh::TriangleMesh plane = testing::sheet(80, 2.0f);
+  const Vec3f s = vec3(0.6f, 0.8f, 0.0f);
+  const std::vector<Vec3f> d = geodesic_direction(plane, geodesic_distance(plane, {s}));
+  ASSERT_EQ(d.size(), plane.positions.size());
+  const float cos3 = std::cos(3.0f * std::numbers::pi_v<float> / 180.0f);
+  const float cos8 = std::cos(8.0f * std::numbers::pi_v<float> / 180.0f);
+  int checked = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Vec3f away = plane.positions[i] - s;
+    if (length(away) < 0.15f) continue;
+    EXPECT_GT(dot(d[i], away * (1.0f / length(away))), cos8) << "at vertex " << i;
+    EXPECT_NEAR(length(d[i]), 1.0f, 1e-5f);
+    ++checked;
+  }
+  EXPECT_GT(checked, 6000);
+
+  const float r = 1.5f;
+  const mesh::TriangleMesh sphere = testing::icosphere(5, r);
+  const Vec3f pole = sphere.positions[0] * (1.0f / r);
+  const std::vector<Vec3f> e = geodesic_direction(sphere, geodesic_distance(sphere, {sphere.positions[0]}));
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    const Vec3f a = sphere.positions[i] * (1.0f / r);
+    if (dot(a, pole) > std::cos(0.1f) || dot(a, pole) < -std::cos(0.2f)) continue;
+    const Vec3f along = a * dot(a, pole) - pole;  // the great circle's tangent, away from the pole
+    EXPECT_GT(dot(e[i], along * (1.0f / length(along))), cos3) << "at vertex " << i;
+  }
+  // Unreached vertices have no direction.
+  const mesh::TriangleMesh two = testing::two_sheets(10, 1.0f, 0.5f);
+  const std::vector<Vec3f> f = geodesic_direction(two, geodesic_distance(two, {vec3(0.5f, 0.5f, 0.0f)}));
+  for (std::size_t i = two.positions.size() / 2; i < f.size(); ++i) EXPECT_EQ(length(f[i]), 0.0f);
+}
+
 TEST(Geodesic, PiecesNoSourceReachesAreMinusOne) {
   const mesh::TriangleMesh two = testing::two_sheets(10, 1.0f, 0.5f);
   const std::vector<float> d = geodesic_distance(two, {vec3(0.5f, 0.5f, 0.0f)});

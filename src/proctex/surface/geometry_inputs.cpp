@@ -1,6 +1,7 @@
 #include "proctex/surface/geometry_inputs.h"
 
 #include "proctex/base/error.h"
+#include "proctex/surface/direction_field.h"
 
 namespace proctex::surface {
 
@@ -13,6 +14,9 @@ std::optional<GeometryInput> geometry_input(std::string_view binding) {
   if (binding == "principal_dir.y") return GeometryInput::DirectionY;
   if (binding == "principal_dir.z") return GeometryInput::DirectionZ;
   if (binding == "geodesic") return GeometryInput::Geodesic;
+  if (binding == "geodesic_dir.x") return GeometryInput::GeodesicX;
+  if (binding == "geodesic_dir.y") return GeometryInput::GeodesicY;
+  if (binding == "geodesic_dir.z") return GeometryInput::GeodesicZ;
   return std::nullopt;
 }
 
@@ -25,15 +29,23 @@ std::string geometry_input_error(std::string_view binding) {
     return "'principal' is a vec2, (k1, k2) (in vec2 principal;)";
   if (base == "principal_dir" && (!component || binding.back() == 'w'))
     return "'principal_dir' is a vec3, k1's direction (in vec3 principal_dir;)";
+  if (base == "geodesic_dir" && (!component || binding.back() == 'w'))
+    return "'geodesic_dir' is a vec3, the direction away from the sources (in vec3 geodesic_dir;)";
   return "";
 }
 
-bool is_curvature(GeometryInput input) { return input != GeometryInput::Geodesic; }
+bool is_curvature(GeometryInput input) {
+  return input != GeometryInput::Geodesic && input != GeometryInput::GeodesicX && input != GeometryInput::GeodesicY &&
+         input != GeometryInput::GeodesicZ;
+}
 
 float geometry_value(GeometryInput input, const SurfaceGeometry& g) {
   const Curvature& c = g.curvature;
   switch (input) {
     case GeometryInput::Geodesic: return g.geodesic;
+    case GeometryInput::GeodesicX: return g.geodesic_dir[0];
+    case GeometryInput::GeodesicY: return g.geodesic_dir[1];
+    case GeometryInput::GeodesicZ: return g.geodesic_dir[2];
     case GeometryInput::Mean: return c.mean;
     case GeometryInput::Gaussian: return c.gaussian;
     case GeometryInput::K1: return c.k1;
@@ -50,7 +62,10 @@ SurfaceGeometry MeshGeometry::at(const std::array<std::uint32_t, 3>& t, float w0
   if (!curvature.empty()) g.curvature = interpolate_curvature(curvature[t[0]], curvature[t[1]], curvature[t[2]], w0, w1, w2, n);
   if (!geodesic.empty()) {
     const float a = geodesic[t[0]], b = geodesic[t[1]], c = geodesic[t[2]];
-    g.geodesic = a < 0.0f || b < 0.0f || c < 0.0f ? -1.0f : a * w0 + b * w1 + c * w2;
+    const bool unreached = a < 0.0f || b < 0.0f || c < 0.0f;
+    g.geodesic = unreached ? -1.0f : a * w0 + b * w1 + c * w2;
+    if (!unreached && !geodesic_dir.empty())
+      g.geodesic_dir = tangent_direction(geodesic_dir[t[0]] * w0 + geodesic_dir[t[1]] * w1 + geodesic_dir[t[2]] * w2, n);
   }
   return g;
 }

@@ -3,6 +3,7 @@
 // files (docs/ptl.md): `in float curvature;` (the mean curvature), `in float
 // gaussian_curvature;`, `in vec2 principal;` (k1 >= k2), `in vec3 principal_dir;` (k1's
 // direction, a unit tangent) and `in float geodesic;` (the distance along the surface from
+// sources) with `in vec3 geodesic_dir;` (the unit tangent in which it grows: away from the
 // sources), all in object space. The renderer computes them on its shapes (closed forms where
 // they exist) and meshes, the atlas bake on its mesh; MeshGeometry is what both do on meshes.
 #include <optional>
@@ -17,12 +18,13 @@
 
 namespace proctex::surface {
 
-enum class GeometryInput { Mean, Gaussian, K1, K2, DirectionX, DirectionY, DirectionZ, Geodesic };
+enum class GeometryInput { Mean, Gaussian, K1, K2, DirectionX, DirectionY, DirectionZ, Geodesic, GeodesicX, GeodesicY, GeodesicZ };
 
 // What the geometry inputs are at a point.
 struct SurfaceGeometry {
   Curvature curvature;
   float geodesic = 0.0f;  // -1 where no source reaches
+  Vec3f geodesic_dir{};   // zero there, at the sources and where the ways away cancel
 };
 
 // The input a texture's field binding ("curvature", "principal.x", "principal_dir.z", ...)
@@ -43,9 +45,10 @@ bool is_curvature(GeometryInput input);
 struct MeshGeometry {
   std::vector<Curvature> curvature;  // per vertex, or empty when not asked
   std::vector<float> geodesic;       // per vertex, or empty when not asked
+  std::vector<Vec3f> geodesic_dir;   // per vertex (geodesic_direction), with `geodesic`
 
   // At the point of triangle `t` with barycentric weights (w0, w1, w2) and unit normal n. The
-  // distance is -1 where a corner is unreached.
+  // distance is -1 and its direction zero where a corner is unreached.
   SurfaceGeometry at(const std::array<std::uint32_t, 3>& t, float w0, float w1, float w2, const Vec3f& n) const;
 };
 

@@ -40,6 +40,7 @@ void prepare_geodesic(PreparedObject& object, const Object& source, const std::s
   if (object.triangles) {
     object.vertex_geodesic = surface::geodesic_distance(object.mesh, object.geodesic_sources, vertex_region(object, source));
     check_reached(object.vertex_geodesic, source, owner);
+    object.vertex_geodesic_dir = surface::geodesic_direction(object.mesh, object.vertex_geodesic);
     return;
   }
   if (source.geodesic_regions.empty() && shape_geodesic(source.shape, vec3(0.0f, 0.0f, 0.0f), object.geodesic_sources)) return;
@@ -48,12 +49,17 @@ void prepare_geodesic(PreparedObject& object, const Object& source, const std::s
       tessellated, object.geodesic_sources,
       texture::texture_region(source.geodesic_regions, tessellated.positions, tessellated.normals));
   check_reached(distance, source, owner);
+  const std::vector<Vec3f> direction = surface::geodesic_direction(tessellated, distance);
+  std::vector<std::vector<float>> values(4);
+  values[0] = std::move(distance);
+  for (const Vec3f& d : direction)
+    for (int c = 0; c < 3; ++c) values[static_cast<std::size_t>(c) + 1].push_back(d[c]);
   double edges = 0.0;
   for (const auto& t : tessellated.triangles) edges += length(tessellated.positions[t[1]] - tessellated.positions[t[0]]);
   const float spacing = static_cast<float>(edges / static_cast<double>(std::max<std::size_t>(1, tessellated.triangles.size())));
   object.geodesic_samples = std::make_shared<const surface::CellSamples>(
-      std::move(tessellated.positions), std::move(tessellated.normals), std::vector<std::string>{"geodesic"},
-      std::vector<std::vector<float>>{std::move(distance)}, spacing);
+      std::move(tessellated.positions), std::move(tessellated.normals),
+      std::vector<std::string>{"geodesic", "geodesic_dir.x", "geodesic_dir.y", "geodesic_dir.z"}, std::move(values), spacing);
 }
 
 }  // namespace
@@ -65,6 +71,7 @@ void prepare_fields(PreparedObject& object, const Object& source, const std::str
   for (const auto& [binding, input] : object.geometry_inputs) {
     object.needs_curvature = object.needs_curvature || is_curvature(input);
     object.needs_geodesic = object.needs_geodesic || !is_curvature(input);
+    object.needs_geodesic_dir = object.needs_geodesic_dir || (!is_curvature(input) && input != GeometryInput::Geodesic);
   }
   if (object.needs_curvature && object.triangles && !object.projected_torus) {
     const Shape& shape = source.shape;

@@ -1,3 +1,4 @@
+#include "proctex/surface/direction_field.h"
 #include "proctex/render/detail/geometry_inputs.h"
 
 #include <algorithm>
@@ -53,26 +54,27 @@ surface::Curvature shape_curvature(const Shape& shape, const Vec3f& p, const Vec
   }
 }
 
-std::optional<float> shape_geodesic(const Shape& shape, const Vec3f& p, const std::vector<Vec3f>& sources) {
+std::optional<ShapeGeodesic> shape_geodesic(const Shape& shape, const Vec3f& p, const std::vector<Vec3f>& sources) {
+  ShapeGeodesic best{std::numeric_limits<float>::infinity(), {}};
   if (shape.kind == Shape::Kind::Sphere) {
     const Vec3f a = normalize(p);
-    float best = std::numeric_limits<float>::infinity();
     for (const Vec3f& s : sources) {
       const float l = length(s);
       const Vec3f b = l > 0.0f ? s * (1.0f / l) : vec3(0.0f, 1.0f, 0.0f);
       // The angle by atan2 of the cross and dot products: exact near 0, where acos is not.
-      best = std::min(best, shape.radius * std::atan2(length(cross(a, b)), dot(a, b)));
+      const float d = shape.radius * std::atan2(length(cross(a, b)), dot(a, b));
+      if (d < best.distance) best = {d, surface::tangent_direction(a - b, a)};  // along the great circle from b
     }
     return best;
   }
   if (shape.kind == Shape::Kind::Plane) {
     const int axis = shape.plane_axis;
-    float best = std::numeric_limits<float>::infinity();
     for (Vec3f s : sources) {
       s[axis] = 0.0f;
       Vec3f q = p;
       q[axis] = 0.0f;
-      best = std::min(best, length(q - s));
+      const float d = length(q - s);
+      if (d < best.distance) best = {d, d > 0.0f ? (q - s) * (1.0f / d) : Vec3f{}};
     }
     return best;
   }

@@ -17,9 +17,13 @@ using surface::GeometryInput;
 using surface::SurfaceGeometry;
 
 // The closed-form geodesic distance on a sphere (great circles) or a bounded or unbounded plane
-// (straight lines) from the nearest of `sources` (projected onto the surface); nothing for other
-// shapes, which the renderer tessellates.
-std::optional<float> shape_geodesic(const Shape& shape, const Vec3f& p, const std::vector<Vec3f>& sources);
+// (straight lines) from the nearest of `sources` (projected onto the surface), and the unit
+// tangent away from it; nothing for other shapes, which the renderer tessellates.
+struct ShapeGeodesic {
+  float distance = 0.0f;
+  Vec3f direction{};
+};
+std::optional<ShapeGeodesic> shape_geodesic(const Shape& shape, const Vec3f& p, const std::vector<Vec3f>& sources);
 
 // The curvature of an analytic shape (sphere, cylinder, box, plane, torus) at its point p with
 // unit normal n, both in object space. Where every direction bends alike (a sphere, a plane),

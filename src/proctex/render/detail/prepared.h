@@ -54,11 +54,12 @@ struct PreparedObject {
   // The texture's inputs computed from the surface (geometry_inputs.h), by binding name; for
   // triangles the curvature at each vertex (none for the projected torus, which is analytic) and
   // the geodesic distance at each vertex (the projected torus's too); for cylinders and boxes
-  // the distance on their tessellation, looked up by position.
+  // the distance on their tessellation, looked up by position (and its direction's x, y, z).
   std::vector<std::pair<std::string, GeometryInput>> geometry_inputs;
-  bool needs_curvature = false, needs_geodesic = false;
+  bool needs_curvature = false, needs_geodesic = false, needs_geodesic_dir = false;
   std::vector<surface::Curvature> vertex_curvature;
   std::vector<float> vertex_geodesic;
+  std::vector<Vec3f> vertex_geodesic_dir;  // with vertex_geodesic (surface::geodesic_direction)
   std::shared_ptr<const surface::CellSamples> geodesic_samples;
   std::vector<Vec3f> geodesic_sources;  // object space
 };

@@ -1,3 +1,4 @@
+#include "proctex/surface/direction_field.h"
 #include "proctex/render/detail/shading.h"
 
 #include <algorithm>
@@ -100,13 +101,19 @@ Vec3f world_normal(const PreparedObject& o, const Vec3f& n) {
                         m[0][2] * n[0] + m[1][2] * n[1] + m[2][2] * n[2]));
 }
 
-// The geodesic distance at a triangle hit, from its corners'; -1 where a corner is unreached.
-float interpolate_geodesic(const PreparedObject& o, const RTCRayHit& r) {
+// The geodesic distance and its direction at a triangle hit with normal n, from its corners';
+// -1 and zero where a corner is unreached.
+void interpolate_geodesic(const PreparedObject& o, const RTCRayHit& r, const Vec3f& n, SurfaceGeometry& g) {
   const auto& tri = o.mesh.triangles[r.hit.primID];
   const float b1 = r.hit.u, b2 = r.hit.v, b0 = 1.0f - b1 - b2;
   const auto& d = o.vertex_geodesic;
-  if (d[tri[0]] < 0.0f || d[tri[1]] < 0.0f || d[tri[2]] < 0.0f) return -1.0f;
-  return d[tri[0]] * b0 + d[tri[1]] * b1 + d[tri[2]] * b2;
+  if (d[tri[0]] < 0.0f || d[tri[1]] < 0.0f || d[tri[2]] < 0.0f) {
+    g.geodesic = -1.0f;
+    return;
+  }
+  g.geodesic = d[tri[0]] * b0 + d[tri[1]] * b1 + d[tri[2]] * b2;
+  const auto& dir = o.vertex_geodesic_dir;
+  g.geodesic_dir = surface::tangent_direction(dir[tri[0]] * b0 + dir[tri[1]] * b1 + dir[tri[2]] * b2, n);
 }
 
 ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
@@ -119,7 +126,11 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
     h.uv = Vec2f{{r.hit.u, r.hit.v}};
     if (o.needs_curvature) h.geometry.curvature = shape_curvature(o.source->shape, h.p, h.n);
     if (o.needs_geodesic) {
-      if (!o.geodesic_samples) h.geometry.geodesic = *shape_geodesic(o.source->shape, h.p, o.geodesic_sources);
+      if (!o.geodesic_samples) {
+        const ShapeGeodesic g = *shape_geodesic(o.source->shape, h.p, o.geodesic_sources);
+        h.geometry.geodesic = g.distance;
+        h.geometry.geodesic_dir = g.direction;
+      }
     }
     return h;
   }
@@ -141,7 +152,7 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
                     tube < 0.0f ? tube / kTwoPi + 1.0f : tube / kTwoPi}};
     }
     if (o.needs_curvature) h.geometry.curvature = shape_curvature(shape, h.p, h.n);
-    if (o.needs_geodesic) h.geometry.geodesic = interpolate_geodesic(o, r);
+    if (o.needs_geodesic) interpolate_geodesic(o, r, h.n, h.geometry);
     return h;
   }
   const auto& tri = o.mesh.triangles[r.hit.primID];
@@ -170,7 +181,7 @@ ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {
     const auto& k = o.vertex_curvature;
     h.geometry.curvature = surface::interpolate_curvature(k[tri[0]], k[tri[1]], k[tri[2]], b0, b1, b2, h.n);
   }
-  if (o.needs_geodesic) h.geometry.geodesic = interpolate_geodesic(o, r);
+  if (o.needs_geodesic) interpolate_geodesic(o, r, h.n, h.geometry);
   return h;
 }
 
@@ -376,8 +387,15 @@ void shade(const PreparedScene& scene, RTCScene embree, Shaders& shaders, Genera
         geometry.resize(object.geometry_inputs.empty() ? 0 : m);
         for (std::size_t s = 0; s < geometry.size(); ++s) {
           geometry[s] = hits[s].geometry;
-          // Cylinders and boxes: the distance on their tessellation at the hit's point.
-          if (object.geodesic_samples) geometry[s].geodesic = object.geodesic_samples->sample(0, hits[s].p, &hits[s].n);
+          // Cylinders, boxes and regions: the distance on the tessellation at the hit's point.
+          if (object.geodesic_samples) {
+            const surface::CellSamples& g = *object.geodesic_samples;
+            geometry[s].geodesic = g.sample(0, hits[s].p, &hits[s].n);
+            if (object.needs_geodesic_dir)
+              geometry[s].geodesic_dir = surface::tangent_direction(
+                  vec3(g.sample(1, hits[s].p, &hits[s].n), g.sample(2, hits[s].p, &hits[s].n), g.sample(3, hits[s].p, &hits[s].n)),
+                  hits[s].n);
+          }
         }
         sample_fields(object, m, batch.P, batch.N, field_planes, field_table, geometry.data());
         batch.fields = field_table;

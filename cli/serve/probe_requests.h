@@ -16,7 +16,8 @@ nlohmann::json compile_shown(const std::string& source, const std::string& show)
 
 // {"value": [components], "components": n} of `show` at pixel (x, y) of a width x height bake
 // of the plane (y from the bottom, as gl_FragCoord), with the request's uniforms and images;
-// {"components": 0} where execution does not reach it. std::invalid_argument for a bad request;
+// {"components": 0} where execution does not reach it. With "point": {"P", "N", "uv"} (and
+// "time"), at that point of the preview's sphere or torus instead (object space). std::invalid_argument for a bad request;
 // proctex::UserError for a texture that fails.
 nlohmann::json value_at(const nlohmann::json& request, const std::filesystem::path& root);
 

@@ -184,7 +184,19 @@ def security(proctex, textures):
                                                                      "width": 8, "height": 8}))
         check(status == 200 and body["components"] == 2 and abs(body["value"][0] - 3.5 / 8) < 1e-6
               and abs(body["value"][1] - 5.5 / 8) < 1e-6, f"the value of P.xy at pixel (3, 5) of 8x8 is its centre ({body})")
-        for bad, what in [({"source": marble, "show": "t", "x": 9, "y": 0, "width": 8, "height": 8}, "'x'"),
+        # On a solid: the point the editor found under the cursor, with its normal, uv and time.
+        solid = "varying vec3 P;\nvarying vec3 N;\nvarying vec2 uv;\nvoid main() { vec3 v = P + 2.0 * N + vec3(uv, 0.0) * 10.0; gl_FragColor = vec4(v, 1.0); }\n"
+        status, body = server.json("POST", "/api/value", json.dumps({
+            "source": solid, "show": "v", "x": 0, "y": 0, "width": 8, "height": 8,
+            "point": {"P": [0.6, 0.0, 0.8], "N": [0.6, 0.0, 0.8], "uv": [0.25, 0.5]}, "time": 1.5}))
+        check(status == 200 and body["components"] == 3
+              and all(abs(a - b) < 1e-5 for a, b in zip(body["value"], [0.6 * 3 + 2.5, 5.0, 0.8 * 3])),
+              f"the value at a point of a solid is P + 2 N + 10 uv there ({body})")
+        for bad, what in [({"source": marble, "show": "t", "x": 0, "y": 0, "width": 8, "height": 8,
+                            "point": {"P": [0, 0], "N": [0, 0, 1], "uv": [0, 0]}}, "'point.P'"),
+                          ({"source": marble, "show": "t", "x": 0, "y": 0, "width": 8, "height": 8,
+                            "point": {"P": [0, 0, 1], "N": [0, 0, 1], "uv": [0, 0]}, "time": "soon"}, "'time'"),
+                          ({"source": marble, "show": "t", "x": 9, "y": 0, "width": 8, "height": 8}, "'x'"),
                           ({"source": marble, "show": "t", "x": 0, "y": 0, "width": 100000, "height": 8}, "'width'"),
                           ({"source": marble, "x": 0, "y": 0, "width": 8, "height": 8}, "show")]:
             status, body = server.json("POST", "/api/value", json.dumps(bad))

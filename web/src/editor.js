@@ -163,18 +163,22 @@ $('shape').addEventListener('change', () => preview.setShape($('shape').value));
 $('show').addEventListener('change', () => { $('probe').textContent = ''; compileNow(); });
 
 // The shown value under the cursor, exactly, from the CPU: on the plane, pixel (x, y) of the
-// preview is the bake's.
+// preview is the bake's; on the sphere and torus, the surface point under it.
 let probing = false, probeAgain = null;
 async function probeAt(x, y) {
   const show = $('show').value.trim();
-  if (!show || $('shape').value !== 'plane') return;
+  if (!show) return;
+  const point = $('shape').value === 'plane' ? null : preview.surfacePointAt(x, y);
+  if ($('shape').value !== 'plane' && !point) { $('probe').textContent = `(${x}, ${y}) is off the ${$('shape').value}`; return; }
   if (probing) { probeAgain = [x, y]; return; }
   probing = true;
   try {
     const canvas = $('preview'), sent = {};
     for (const u of uniforms) if (!u.convention) sent[u.name] = values[u.name] ?? u.default;
-    const body = JSON.stringify({ source: view.state.doc.toString(), show, uniforms: sent, textures: bindings,
-                                  x, y, width: canvas.width, height: canvas.height });
+    const request = { source: view.state.doc.toString(), show, uniforms: sent, textures: bindings,
+                      x, y, width: canvas.width, height: canvas.height };
+    if (point) Object.assign(request, { point: { P: point.P, N: point.N, uv: point.uv }, time: point.time });
+    const body = JSON.stringify(request);
     const result = await (await api('/api/value', body)).json();
     const shown = result.value.map((v) => Number(v.toPrecision(6)));
     $('probe').textContent = result.components === 0 ? `${show} not reached at (${x}, ${y})`

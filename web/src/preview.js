@@ -159,6 +159,43 @@ export class Preview {
     else if (/^mat[234]$/.test(t)) gl[`uniformMatrix${t[3]}fv`](loc, false, v);
   }
 
+  // The point of the solid under pixel (x, y) (from the bottom) of the last frame, in object
+  // space as the vertex shader gives it (P, N, uv of shapes.js, on the true sphere or torus), and
+  // that frame's time; null off the solid or on the plane.
+  surfacePointAt(x, y) {
+    if (this.shape === 'plane' || !this.drawn) return null;
+    const { model, time } = this.drawn, w = this.canvas.width, h = this.canvas.height;
+    const f = 1 / Math.tan(0.5 * 0.7);
+    const view = [((2 * (x + 0.5)) / w - 1) * (w / h) / f, ((2 * (y + 0.5)) / h - 1) / f, -1];
+    // The model is a rotation (column-major): its transpose takes world to object space.
+    const toObject = (v) => [0, 1, 2].map((r) => model[4 * r] * v[0] + model[4 * r + 1] * v[1] + model[4 * r + 2] * v[2]);
+    const o = toObject([0, 0, 4.2]), dl = Math.hypot(...view), d = toObject(view.map((c) => c / dl));
+    const at = (t) => [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
+    const turn = (a) => (a < 0 ? a + 2 * Math.PI : a) / (2 * Math.PI);
+    if (this.shape === 'sphere') {
+      const b = o[0] * d[0] + o[1] * d[1] + o[2] * d[2], c = o[0] ** 2 + o[1] ** 2 + o[2] ** 2 - 1;
+      if (b * b - c < 0) return null;
+      const p = at(-b - Math.sqrt(b * b - c));
+      return { P: p, N: p, uv: [turn(Math.atan2(p[2], p[0])), Math.asin(Math.max(-1, Math.min(1, p[1]))) / Math.PI + 0.5], time };
+    }
+    // The torus of radii 1 and 0.4 about y, by sphere tracing its distance function.
+    const R = 1, r = 0.4;
+    const distance = (p) => Math.hypot(Math.hypot(p[0], p[2]) - R, p[1]) - r;
+    let t = 0;
+    for (let i = 0; i < 256 && t < 10; ++i) {
+      const step = distance(at(t));
+      if (step < 1e-6) {
+        const p = at(t), around = Math.atan2(p[2], p[0]), ring = [Math.cos(around) * R, 0, Math.sin(around) * R];
+        const n = [p[0] - ring[0], p[1], p[2] - ring[2]], nl = Math.hypot(...n);
+        const normal = n.map((c) => c / nl);
+        const tube = Math.atan2(normal[1], normal[0] * Math.cos(around) + normal[2] * Math.sin(around));  // shapes.js's b
+        return { P: ring.map((c, k) => c + r * normal[k]), N: normal, uv: [turn(around), turn(tube)], time };
+      }
+      t += step;
+    }
+    return null;
+  }
+
   draw() {
     if (!this.program || this.lost) return;
     const gl = this.gl, program = this.program;
@@ -171,6 +208,7 @@ export class Preview {
     const flat = this.shape === 'plane';
     // The plane fills the view as a bake does; the solids turn slowly when the texture animates.
     const model = flat ? [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1] : rotation(this.animated ? 0.3 * time : 0.6, this.shape === 'torus' ? 0.8 : 0.45);
+    this.drawn = { model, time };  // what surfacePointAt sees
     const viewProjection = flat ? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]
                                 : multiply(perspective(this.canvas.width / this.canvas.height), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -4.2, 1]);
     gl.uniformMatrix4fv(gl.getUniformLocation(program, 'model'), false, model);

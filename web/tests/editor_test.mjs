@@ -155,6 +155,31 @@ try {
     const cpu = Number(match[1]);
     console.log(`  t at (100, 200): CPU ${cpu}, GPU ${gpu.toFixed(4)}`);
     assert.ok(Math.abs(cpu - gpu) <= 2 / 255, `the CPU's t ${cpu} and the preview's ${gpu} differ`);
+    // On the sphere and the torus: the value at the surface point under the cursor. The preview
+    // shades the tessellated solid, so its point is a little inside the true one.
+    for (const shape of ['sphere', 'torus']) {
+      await page.$eval('#shape', (e, s) => { e.value = s; e.dispatchEvent(new Event('change')); }, shape);
+      const { w, h } = await page.evaluate(() => ({ w: window.proctexEditor.preview.canvas.width, h: window.proctexEditor.preview.canvas.height }));
+      const spots = shape === 'sphere' ? [[w / 2, h / 2], [w / 2 + w / 8, h / 2 - h / 10]] : [[w / 2 + w / 3, h / 2], [w / 2, h / 2 - h / 4]];
+      for (const [x, y] of spots.map(([a, b]) => [Math.round(a), Math.round(b)])) {
+        await page.$eval('#probe', (e) => { e.textContent = ''; });
+        await page.evaluate(([px, py]) => window.proctexEditor.probeAt(px, py), [x, y]);
+        await page.waitForFunction(() => /^t = /.test(document.getElementById('probe').textContent), { timeout: 20000 });
+        const said = await page.$eval('#probe', (e) => e.textContent);
+        const value = Number(/^t = ([-\d.e]+) at/.exec(said)[1]);
+        const seen = await page.evaluate(([px, py]) => {
+          const gl = window.proctexEditor.preview.gl, data = new Uint8Array(4);
+          window.proctexEditor.preview.draw();
+          gl.readPixels(px, py, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, data);
+          return data[0] / 255;
+        }, [x, y]);
+        console.log(`  t on the ${shape} at (${x}, ${y}): CPU ${value}, GPU ${seen.toFixed(4)}`);
+        assert.ok(Math.abs(value - seen) <= 6 / 255, `on the ${shape}, the CPU's t ${value} and the preview's ${seen} differ`);
+      }
+      await page.evaluate(() => window.proctexEditor.probeAt(0, 0));
+      assert.match(await page.$eval('#probe', (e) => e.textContent), new RegExp(`is off the ${shape}`));
+    }
+    await page.$eval('#shape', (e) => { e.value = 'plane'; e.dispatchEvent(new Event('change')); });
     await page.$eval('#show', (e) => { e.value = ''; e.dispatchEvent(new Event('change')); });
   });
 

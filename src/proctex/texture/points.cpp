@@ -1,5 +1,6 @@
 #include "proctex/texture/points.h"
 
+#include <algorithm>
 #include <string>
 
 #include "proctex/base/error.h"
@@ -8,10 +9,13 @@
 
 namespace proctex::texture {
 
-std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
-                                                  const vm::ParameterValues& parameters,
-                                                  const std::vector<std::array<float, 3>>& points,
-                                                  const PointOptions& options) {
+namespace {
+
+// Evaluates the texture at the points: their colours into `colors`, and the float outputs
+// `names` into `named` (one vector per name) when it is given.
+void run_points(const Texture& texture, const vm::ParameterValues& parameters, const std::vector<std::array<float, 3>>& points,
+                const PointOptions& options, const std::vector<std::string>& names,
+                std::vector<std::array<float, 4>>& colors, std::vector<std::vector<float>>* named) {
   for (std::size_t i = 0; i < options.fields.size(); ++i) {
     const PointField& field = options.fields[i];
     for (std::size_t j = 0; j < i; ++j)
@@ -27,7 +31,8 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
   if (!options.uvs.empty() && options.uvs.size() != points.size())
     throw UserError("the uv coordinates need one per point: " + std::to_string(points.size()) + ", got " +
                     std::to_string(options.uvs.size()));
-  std::vector<std::array<float, 4>> colors(points.size());
+  colors.assign(points.size(), {});
+  if (named) named->assign(names.size(), std::vector<float>(points.size(), 0.0f));
   EvaluatorOptions evaluator_options;
   evaluator_options.max_iterations = options.max_iterations;
   evaluator_options.reference = options.reference;
@@ -73,11 +78,39 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
     vm::OutputBatch out;
     for (int c = 0; c < 4; ++c) out.color[c] = rgba[c];
     out.opacity = opacity;
+    if (named)
+      for (std::size_t k = 0; k < names.size(); ++k) out.other.push_back({names[k], {(*named)[k].data() + begin}});
     evaluator.run(batch, out);
     for (std::size_t i = 0; i < count; ++i)
       colors[begin + i] = {rgba[0][i], rgba[1][i], rgba[2][i], rgba[3][i] * opacity[i]};
   });
+}
+
+}  // namespace
+
+std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
+                                                  const vm::ParameterValues& parameters,
+                                                  const std::vector<std::array<float, 3>>& points,
+                                                  const PointOptions& options) {
+  std::vector<std::array<float, 4>> colors;
+  run_points(texture, parameters, points, options, {}, colors, nullptr);
   return colors;
+}
+
+std::vector<std::vector<float>> evaluate_point_outputs(const Texture& texture, const vm::ParameterValues& parameters,
+                                                       const std::vector<std::array<float, 3>>& points,
+                                                       const std::vector<std::string>& names,
+                                                       const PointOptions& options) {
+  for (const std::string& name : names) {
+    const auto& outputs = texture.program().outputs;
+    const auto found = std::find_if(outputs.begin(), outputs.end(), [&](const ir::Output& o) { return o.name == name; });
+    if (found == outputs.end() || found->regs.size() != 1)
+      throw UserError("the texture has no float output '" + name + "'");
+  }
+  std::vector<std::array<float, 4>> colors;
+  std::vector<std::vector<float>> named;
+  run_points(texture, parameters, points, options, names, colors, &named);
+  return named;
 }
 
 }  // namespace proctex::texture

@@ -38,4 +38,11 @@ std::vector<std::array<float, 4>> evaluate_points(const Texture& texture,
                                                   const std::vector<std::array<float, 3>>& points,
                                                   const PointOptions& options = {});
 
+// The texture's float outputs `names` at each point: values[k][i] is output k at point i.
+// UserError for a name the texture has no float output of.
+std::vector<std::vector<float>> evaluate_point_outputs(const Texture& texture, const vm::ParameterValues& parameters,
+                                                       const std::vector<std::array<float, 3>>& points,
+                                                       const std::vector<std::string>& names,
+                                                       const PointOptions& options = {});
+
 }  // namespace proctex::texture

@@ -261,6 +261,20 @@ expect_failure 1 "marble.ptl:18:56: error: 'nothere' was not declared" bake "$ma
 expect_error 2 "--show t@16: line 16 has no code" bake "$marble" --show t@16 -o "$dir/out/x.png"
 expect_error 2 "--show t@9: line 9 is not inside a function" bake "$marble" --show t@9 -o "$dir/out/x.png"
 expect_error 2 "--show t@99: the texture has only 25 lines" bake "$marble" --show t@99 -o "$dir/out/x.png"
+# A pasted Shadertoy shader: its mainImage is wrapped as main is; the values equal a shader
+# that outputs them.
+printf 'void mainImage(out vec4 c, in vec2 f) {\n  vec2 q = f / iResolution.xy;\n  float r = length(q - 0.5);\n  c = vec4(vec3(r), 1.0);\n}\n' \
+  >"$dir/toy.glsl"
+"$proctex" bake "$dir/toy.glsl" --size 8x8 -o "$dir/toy.npy" 2>/dev/null
+"$proctex" bake "$dir/toy.glsl" --size 8x8 --show r -o "$dir/toy_r.npy" >/dev/null 2>&1 || fail "--show in a mainImage"
+"$proctex" bake "$dir/toy.glsl" --size 8x8 --show q@2 -o "$dir/toy_q.npy" >/dev/null 2>&1 || fail "--show q@2 in a mainImage"
+/usr/bin/python3 - "$dir" <<'PY' || fail "--show in a mainImage differs from its output"
+import sys, numpy as np
+d = sys.argv[1]
+toy, r, q = np.load(d + "/toy.npy"), np.load(d + "/toy_r.npy"), np.load(d + "/toy_q.npy")
+assert np.array_equal(r, toy[..., 0]), "r"
+assert q.shape == (8, 8, 2) and abs(q[7, 0, 0] - 0.5 / 8) < 1e-6 and abs(q[7, 0, 1] - 0.5 / 8) < 1e-6, q[7, 0]
+PY
 cat >"$dir/loop.ptl" <<'EOF2'
 varying vec3 P;
 uniform int Octaves = 3;

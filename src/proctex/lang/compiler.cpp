@@ -23,14 +23,16 @@ std::vector<detail::TopLevel> parse_at(std::string_view text, SourceLoc loc) {
 }
 
 // A Shadertoy shader: a program that defines `void mainImage(out vec4 fragColor, in vec2
-// fragCoord)` and no main gets the main Shadertoy runs it with, and the declarations of the
-// Shadertoy uniforms it uses but does not declare (texture/conventions.h binds them). These are
-// placed at mainImage's name, so that a mainImage of another signature is reported there.
+// fragCoord)` gets the declarations of the Shadertoy uniforms it uses but does not declare
+// (texture/conventions.h binds them) and, when it has no main, the main Shadertoy runs it with
+// (one that has, such as `--show`'s rewriting, calls mainImage itself). These are placed at
+// mainImage's name, so that a mainImage of another signature is reported there.
 void add_shadertoy_frame(detail::TranslationUnit& unit, const std::vector<detail::Token>& tokens) {
   const detail::FunctionDecl* image = nullptr;
   std::vector<std::string_view> declared;
+  bool has_main = false;
   for (const detail::TopLevel& item : unit.items) {
-    if (item.function && item.function->name == "main") return;
+    has_main = has_main || (item.function && item.function->name == "main");
     if (item.function && item.function->name == "mainImage" && item.function->body) image = item.function.get();
     if (item.var)
       for (const detail::Declarator& d : item.var->vars) declared.push_back(d.name);
@@ -48,8 +50,9 @@ void add_shadertoy_frame(detail::TranslationUnit& unit, const std::vector<detail
     for (detail::TopLevel& item : parse_at(declaration, image->loc)) items.push_back(std::move(item));
   }
   for (detail::TopLevel& item : unit.items) items.push_back(std::move(item));
-  for (detail::TopLevel& item : parse_at("void main() { mainImage(gl_FragColor, gl_FragCoord.xy); }", image->loc))
-    items.push_back(std::move(item));
+  if (!has_main)
+    for (detail::TopLevel& item : parse_at("void main() { mainImage(gl_FragColor, gl_FragCoord.xy); }", image->loc))
+      items.push_back(std::move(item));
   unit.items = std::move(items);
 }
 

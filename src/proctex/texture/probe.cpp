@@ -66,12 +66,13 @@ struct MainBody {
   std::size_t name = std::string::npos, close = std::string::npos;  // offsets of `main` and its `}`
 };
 
-// Where `main(...) { ... }` is defined, or npos offsets.
-MainBody find_main(const std::string& code) {
-  for (std::size_t at = code.find("main"); at != std::string::npos; at = code.find("main", at + 4)) {
+// Where `NAME(...) { ... }` is defined, or npos offsets.
+MainBody find_function(const std::string& code, std::string_view name) {
+  const std::size_t n = name.size();
+  for (std::size_t at = code.find(name); at != std::string::npos; at = code.find(name, at + n)) {
     if (at > 0 && is_identifier_char(code[at - 1])) continue;
-    if (at + 4 < code.size() && is_identifier_char(code[at + 4])) continue;
-    std::size_t i = at + 4;
+    if (at + n < code.size() && is_identifier_char(code[at + n])) continue;
+    std::size_t i = at + n;
     while (i < code.size() && std::isspace(static_cast<unsigned char>(code[i]))) ++i;
     if (i >= code.size() || code[i] != '(') continue;
     const std::size_t close = code.find(')', i);
@@ -157,10 +158,14 @@ namespace {
 
 std::string rewritten(const std::string& source, const ProbeRequest& request, const std::string& suffix) {
   const std::string code = without_comments(source);
-  const MainBody main = find_main(code);
+  // A Shadertoy shader's mainImage is kept (the compiler declares its uniforms for it), and the
+  // main after it runs it as Shadertoy does.
+  MainBody main = find_function(code, "main");
+  const bool shadertoy = main.close == std::string::npos;
+  if (shadertoy) main = find_function(code, "mainImage");
   if (main.close == std::string::npos)
-    throw UserError("--show: the texture has no `void main() { ... }` to show a value of (a Shadertoy mainImage is not "
-                    "wrapped yet)");
+    throw UserError("--show: the texture has no `void main() { ... }` or Shadertoy `void mainImage(...) { ... }` to show a "
+                    "value of");
   const std::string shown = "--show " + request.expression + (request.line ? "@" + std::to_string(*request.line) : "");
   std::size_t capture_at = main.close;
   if (request.line) {
@@ -184,10 +189,12 @@ std::string rewritten(const std::string& source, const ProbeRequest& request, co
   if (prefix_at > main.name || capture_at < prefix_at) throw UserError(shown + ": cannot find where the texture's code starts");
   // The rename keeps every length; the insertions go latest offset first.
   std::string out = source;
-  out.replace(main.name, kUserMain.size(), kUserMain);
+  if (!shadertoy) out.replace(main.name, kUserMain.size(), kUserMain);
   out.insert(capture_at, " ptl_show(" + request.expression + "); ");
   out.insert(prefix_at, kPrefix);
-  out += suffix;
+  std::string after = suffix;
+  if (shadertoy) after.replace(after.find("ptlm();"), 7, "mainImage(gl_FragColor, gl_FragCoord.xy);");
+  out += after;
   return out;
 }
 

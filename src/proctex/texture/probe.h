@@ -25,7 +25,8 @@ struct ProbeRequest {
 ProbeRequest parse_probe(const std::string& text);
 
 // `source` rewritten to capture the request's value (of type float, vec2-4, int, ivec2-4 or
-// bool). UserError when the source has no `void main()` body to wrap, or the line is past its end.
+// bool). A Shadertoy shader's mainImage is wrapped as its main is. UserError when the source has
+// no `void main()` or `mainImage` body to wrap, or the line is past its end.
 std::string probe_source(const std::string& source, const ProbeRequest& request);
 
 // For a preview on the GPU, where outputs other than the colour do not reach the screen: the

@@ -92,6 +92,8 @@ std::vector<bool> boundary_vertices(std::size_t n, const std::vector<Face>& face
 // definite): the system over the free vertices alone.
 Eigen::VectorXd solve_with_zeros(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, const std::vector<bool>& fixed) {
   const auto n = static_cast<std::size_t>(a.rows());
+  if (std::find(fixed.begin(), fixed.end(), true) == fixed.end())
+    return Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>(a).solve(b);
   std::vector<Eigen::Index> free_index(n, -1);
   Eigen::Index free_count = 0;
   for (std::size_t i = 0; i < n; ++i)

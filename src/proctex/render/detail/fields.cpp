@@ -40,7 +40,7 @@ void prepare_geodesic(PreparedObject& object, const Object& source, const std::s
   if (object.triangles) {
     object.vertex_geodesic = surface::geodesic_distance(object.mesh, object.geodesic_sources, vertex_region(object, source));
     check_reached(object.vertex_geodesic, source, owner);
-    object.vertex_geodesic_dir = surface::geodesic_direction(object.mesh, object.vertex_geodesic);
+    if (object.needs_geodesic_dir) object.vertex_geodesic_dir = surface::geodesic_direction(object.mesh, object.vertex_geodesic);
     return;
   }
   if (source.geodesic_regions.empty() && shape_geodesic(source.shape, vec3(0.0f, 0.0f, 0.0f), object.geodesic_sources)) return;
@@ -49,7 +49,8 @@ void prepare_geodesic(PreparedObject& object, const Object& source, const std::s
       tessellated, object.geodesic_sources,
       texture::texture_region(source.geodesic_regions, tessellated.positions, tessellated.normals));
   check_reached(distance, source, owner);
-  const std::vector<Vec3f> direction = surface::geodesic_direction(tessellated, distance);
+  const std::vector<Vec3f> direction =
+      object.needs_geodesic_dir ? surface::geodesic_direction(tessellated, distance) : std::vector<Vec3f>(distance.size());
   std::vector<std::vector<float>> values(4);
   values[0] = std::move(distance);
   for (const Vec3f& d : direction)

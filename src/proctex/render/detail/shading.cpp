@@ -112,8 +112,8 @@ void interpolate_geodesic(const PreparedObject& o, const RTCRayHit& r, const Vec
     return;
   }
   g.geodesic = d[tri[0]] * b0 + d[tri[1]] * b1 + d[tri[2]] * b2;
-  const auto& dir = o.vertex_geodesic_dir;
-  g.geodesic_dir = surface::tangent_direction(dir[tri[0]] * b0 + dir[tri[1]] * b1 + dir[tri[2]] * b2, n);
+  const auto& dir = o.vertex_geodesic_dir;  // empty when the texture does not read it
+  if (!dir.empty()) g.geodesic_dir = surface::tangent_direction(dir[tri[0]] * b0 + dir[tri[1]] * b1 + dir[tri[2]] * b2, n);
 }
 
 ObjectHit object_hit(const PreparedObject& o, const RTCRayHit& r) {

@@ -23,6 +23,8 @@ add_executable(proctex
   rd_surface.cpp
   rd_job.cpp
   field_options.cpp
+  job_split.cpp
+  merge_command.cpp
   frame_options.cpp
   output_options.cpp
   cell_textures.cpp

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/job_split.h"
 #include "cli/commands.h"
 #include "cli/field_options.h"
 #include "cli/frame_options.h"
@@ -57,6 +58,8 @@ struct BakeArgs {
   float curvature_scale = 0.0f;             // --mesh: the curvature inputs' averaging radius
   std::vector<std::string> geodesic_from;   // --mesh: the geodesic input's sources
   std::uint64_t max_iterations = 1'000'000;
+  std::string tile;            // --tile I/N: a band of the image's rows, as an EXR part
+  bool skip_existing = false;  // --skip-existing
 };
 
 // For --srgb: the image's colour channels (RGB, or grey) sRGB-encoded in place; alpha stays
@@ -205,6 +208,19 @@ void run_bake(const BakeArgs& a) {
   if (a.trace && a.points.empty()) throw UserError("--trace follows one point: give it with --points FILE (or - for stdin)");
   if (!a.output.empty()) write_options(a.compression, a.output);  // checked before the work
   const Size size = parse_size("--size", a.size);
+  std::optional<RowBand> band;
+  if (!a.tile.empty()) {
+    if (!a.mesh.empty() || !a.show.empty() || !a.points.empty())
+      throw UserError("--tile " + a.tile + ": splits a bake of the plane (not --mesh, --show or --points)");
+    if (std::filesystem::path(a.output).extension() != ".exr")
+      throw UserError("--tile " + a.tile + ": a tile is written as an EXR part of the whole image (give -o PART.exr); "
+                      "proctex merge joins the parts into a PNG or EXR");
+    band = row_band(size.height, parse_task_index("--tile", a.tile));
+  }
+  if (a.skip_existing && !a.output.empty() && std::filesystem::exists(a.output)) {
+    std::fprintf(stderr, "%s: exists, skipped (--skip-existing)\n", a.output.c_str());
+    return;
+  }
   if (!a.show.empty()) return run_show(a, size);
   const auto texture = load_texture(a.path);
   vm::ParameterValues parameters(texture->executable());
@@ -213,16 +229,20 @@ void run_bake(const BakeArgs& a) {
   if (!a.points.empty()) return print_points(*texture, parameters, a);
 
   if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size);
-  const texture::BakeOptions options = plane_options(a, size);
+  texture::BakeOptions options = plane_options(a, size);
+  if (band) options.first_row = band->first, options.row_count = band->count;
   const auto start = std::chrono::steady_clock::now();
   image::Image image = texture::bake(*texture, parameters, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (a.srgb) encode_colour_srgb(image);
-  image::write_image(image, a.output, write_options(a.compression, a.output));
+  if (band)  // the values as a PNG would hold them: merge writes them as they are
+    image::write_image_part(image, {0, band->first, size.width, size.height, ""}, a.output, write_options(a.compression, a.output));
+  else
+    image::write_image(image, a.output, write_options(a.compression, a.output));
   std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.1f Msamples/s\n", a.output.c_str(),
-               size.width, size.height, a.spp * a.spp, seconds,
-               static_cast<double>(size.width) * size.height * a.spp * a.spp / seconds * 1e-6);
+               size.width, image.height, a.spp * a.spp, seconds,
+               static_cast<double>(size.width) * image.height * a.spp * a.spp / seconds * 1e-6);
 }
 
 void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
@@ -254,6 +274,9 @@ void add_bake_options(CLI::App* cmd, BakeArgs& a, const char* what) {
           ->excludes(region)
           ->excludes(tileable)
           ->excludes(points);
+  cmd->add_option("--tile", a.tile,
+                  "I/N: bake only the I-th of N bands of the image's rows, as an EXR part (proctex merge joins them)");
+  cmd->add_flag("--skip-existing", a.skip_existing, "leave the output as it is when it already exists (a task run again)");
   cmd->add_option("--gutter", a.gutter,
                   "N: with --mesh, rings of texels around the atlas's charts filled from their edge")
       ->capture_default_str()

@@ -23,6 +23,7 @@ std::string version_text();
 void add_info_command(CLI::App& app);
 void add_ir_command(CLI::App& app);
 void add_maketx_command(CLI::App& app);
+void add_merge_command(CLI::App& app);
 void add_rd_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_surface_command(CLI::App& app);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   proctex::cli::add_info_command(app);
   proctex::cli::add_ir_command(app);
   proctex::cli::add_maketx_command(app);
+  proctex::cli::add_merge_command(app);
   proctex::cli::add_rd_command(app);
   proctex::cli::add_render_command(app);
   proctex::cli::add_surface_command(app);

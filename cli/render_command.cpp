@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/job_split.h"
 #include "cli/commands.h"
 #include "cli/field_options.h"
 #include "cli/frame_options.h"
@@ -40,6 +41,8 @@ struct RenderArgs {
   std::string mouse;  // X,Y for the convention uniforms (u_mouse, iMouse)
   float curvature_scale = 0.0f;
   std::vector<std::string> geodesic_from;  // X,Y,Z each
+  std::string task, tile;      // --task I/N (of --frames), --tile I/N (of the image's rows)
+  bool skip_existing = false;  // --skip-existing
 };
 
 std::string lower_extension(const std::filesystem::path& p) {
@@ -70,16 +73,22 @@ render::Settings::Filter parse_filter(const std::string& text) {
   throw UserError("--filter '" + text + "': expected gaussian, mitchell or box");
 }
 
+// The image and its AOVs beside it (OUT_NAME.exr); with `band`, as parts of the whole image
+// (EXR). The image is written last, so that a task killed part way leaves it missing
+// (--skip-existing then renders it again).
 void write_outputs(const render::RenderResult& r, const render::Settings& settings,
                    const std::filesystem::path& out, const std::vector<std::string>& aovs,
-                   const image::WriteOptions& options) {
-  const std::string ext = lower_extension(out);
-  image::write_image(ext == ".png" ? render::to_display(r.color, settings) : r.color, out, options);
+                   const image::WriteOptions& options, const std::optional<RowBand>& band) {
+  const auto write = [&](const image::Image& img, const std::filesystem::path& path, const std::string& display) {
+    if (!band) return image::write_image(img, path, options);
+    image::write_image_part(img, {0, band->first, settings.width, settings.height, display}, path, options);
+  };
   for (const std::string& aov : aovs) {
     const image::Image& img = aov == "normal" ? r.normal : aov == "depth" ? r.depth : r.albedo;
-    const std::filesystem::path p = out.parent_path() / (out.stem().string() + "_" + aov + ".exr");
-    image::write_image(img, p, options);
+    write(img, out.parent_path() / (out.stem().string() + "_" + aov + ".exr"), "");
   }
+  if (lower_extension(out) == ".png") return image::write_image(render::to_display(r.color, settings), out, options);
+  write(r.color, out, render::display_note(settings));
 }
 
 // --compression for the render's EXR outputs: the image itself, or its AOVs beside a PNG.
@@ -98,6 +107,15 @@ void run_render(const RenderArgs& a) {
   const std::string ext = lower_extension(a.output);
   if (ext != ".png" && ext != ".exr")
     throw UserError(a.output + ": unknown output format '" + ext + "' (use .png or .exr)");
+  if (!a.task.empty() && a.frames.empty())
+    throw UserError("--task " + a.task + ": splits the frames of --frames A:B; for one image's rows give --tile I/N");
+  if (!a.tile.empty() && !a.frames.empty())
+    throw UserError("--tile " + a.tile + ": splits one image; a turntable is split by frames with --task I/N");
+  if (!a.tile.empty() && ext != ".exr")
+    throw UserError("--tile " + a.tile + ": a tile is written as an EXR part of the whole image (give -o PART.exr); "
+                    "proctex merge joins the parts into a PNG or EXR");
+  const std::optional<TaskIndex> task = a.task.empty() ? std::nullopt : std::optional(parse_task_index("--task", a.task));
+  const std::optional<TaskIndex> tile = a.tile.empty() ? std::nullopt : std::optional(parse_task_index("--tile", a.tile));
   std::vector<std::string> aovs;
   if (!a.aov.empty()) {
     std::size_t start = 0;
@@ -161,8 +179,14 @@ void run_render(const RenderArgs& a) {
       throw UserError("--frames '" + a.frames + "': expected 0 <= A < B");
   }
   const render::Camera base = scene.camera;
-  for (int frame = first; frame < last; ++frame) {
+  const FrameSlice slice = task ? frame_slice(first, last, *task) : FrameSlice{first, last};
+  const std::optional<RowBand> band = tile ? std::optional(row_band(scene.settings.height, *tile)) : std::nullopt;
+  if (task && slice.first == slice.last)
+    std::fprintf(stderr, "proctex: note: --task %s: %d frames in %d tasks leave this one none\n", a.task.c_str(), last - first,
+                 task->count);
+  for (int frame = slice.first; frame < slice.last; ++frame) {
     render::RenderOptions options;
+    if (band) options.rows = render::RenderOptions::Rows{band->first, band->count};
     options.threads = a.threads;
     options.aovs = !aovs.empty();
     options.time = animation ? static_cast<float>(frame) / 24.0f : a.time;
@@ -182,11 +206,15 @@ void run_render(const RenderArgs& a) {
       std::snprintf(suffix, sizeof suffix, "_%04d", frame);
       out = out.parent_path() / (out.stem().string() + suffix + out.extension().string());
     }
+    if (a.skip_existing && std::filesystem::exists(out)) {
+      std::fprintf(stderr, "%s: exists, skipped (--skip-existing)\n", out.string().c_str());
+      continue;
+    }
     ProgressBar progress(out.string());
     options.progress = [&](int done, int total) { progress.update(done, total); };
     const render::RenderResult result = render::render(scene, options);
     progress.finish();
-    write_outputs(result, scene.settings, out, aovs, write);
+    write_outputs(result, scene.settings, out, aovs, write, band);
     std::fprintf(stderr, "%s: %dx%d, %d spp, %.3f s, %.2f Mrays/s\n", out.string().c_str(),
                  scene.settings.width, scene.settings.height,
                  scene.settings.spp * scene.settings.spp, result.seconds,
@@ -233,6 +261,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--mouse", a->mouse, "X,Y: the mouse in pixels from the bottom left (u_mouse, iMouse)");
   cmd->add_option("--frames", a->frames, "A:B: frames A to B-1 of a turntable, OUT_NNNN.ext");
   cmd->add_option("--aov", a->aov, "normal,depth,albedo: also write OUT_NAME.exr");
+  cmd->add_option("--task", a->task, "I/N: with --frames, render only the I-th of N slices of the frames (a cluster's task)");
+  cmd->add_option("--tile", a->tile,
+                  "I/N: render only the I-th of N bands of the image's rows, as an EXR part (proctex merge joins them)");
+  cmd->add_flag("--skip-existing", a->skip_existing, "leave outputs that already exist as they are (a task run again)");
   cmd->callback([a] { run_render(*a); });
 }
 

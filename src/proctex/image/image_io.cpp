@@ -119,6 +119,25 @@ void write_image(const Image& image, const fs::path& path, const WriteOptions& o
   });
 }
 
+void write_image_part(const Image& image, const ImagePart& part, const fs::path& path, const WriteOptions& options) {
+  check_consistent(image);
+  if (format_of(path) != Format::kExr)
+    throw UserError(path.string() + ": cannot write: a part of an image is written as EXR (.exr), whose windows place it");
+  if (image.pixels.empty()) throw UserError(path.string() + ": cannot write: image is empty");
+  if (part.x < 0 || part.y < 0 || part.x + image.width > part.full_width || part.y + image.height > part.full_height)
+    throw UserError(path.string() + ": cannot write: the part " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    " at (" + std::to_string(part.x) + ", " + std::to_string(part.y) + ") is not inside the whole " +
+                    std::to_string(part.full_width) + "x" + std::to_string(part.full_height));
+  write_file_atomically(path, [&](const fs::path& temp) { detail::write_exr(image, temp, path, options.exr_compression, &part); });
+}
+
+ReadPart read_image_part(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw UserError(path.string() + ": no such file");
+  if (format_of(path) != Format::kExr) throw UserError(path.string() + ": not an EXR file, so not a part of an image");
+  return detail::read_exr_part(path);
+}
+
 Image read_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw UserError(path.string() + ": no such file");

@@ -36,6 +36,30 @@ void write_image(const Image& image, const std::filesystem::path& path, const Wr
 // The UserError write_image would throw for the path's extension, before any work is done.
 void check_writable_format(const std::filesystem::path& path);
 
+// Where an image is part of a larger one (a tile of a job split over machines): its top-left
+// pixel in the whole, the whole's size, and a note of how the whole becomes a picture (`display`:
+// what `proctex merge` applies when it writes PNG; empty: the values as they are).
+struct ImagePart {
+  int x = 0, y = 0;
+  int full_width = 0, full_height = 0;
+  std::string display;
+};
+
+// Writes `image` as the part `part` of a whole (EXR only): the data window is the part, the
+// display window the whole (OpenEXR's own way to store part of an image, which oiiotool and
+// other tools understand), `display` in a string attribute proctexDisplay. UserError for
+// another extension or a part that does not fit in the whole.
+void write_image_part(const Image& image, const ImagePart& part, const std::filesystem::path& path,
+                      const WriteOptions& options = {});
+
+// An EXR's data window with its place in the display window (a file written by anything: a
+// whole image is a part at (0, 0) of its own size).
+struct ReadPart {
+  Image image;
+  ImagePart part;
+};
+ReadPart read_image_part(const std::filesystem::path& path);
+
 // Reads PNG (libpng), EXR (OpenEXR) and .npy (float32 or float64, 2-D or 3-D, C order, either
 // byte order; format versions 1-3) directly, and JPEG and TIFF through OpenImageIO, loaded on
 // first use (detail/oiio_reader.h). Alpha is returned as stored (never premultiplied).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "proctex/base/srgb.h"
 
@@ -186,5 +187,26 @@ image::Image to_display(const image::Image& linear, const Settings& settings) {
 }
 
 image::Image to_srgb(const image::Image& linear) { return to_display(linear, Settings{}); }
+
+std::string display_note(const Settings& settings) {
+  char text[96];
+  std::snprintf(text, sizeof text, "render exposure=%.9g tone_map=%s", static_cast<double>(settings.exposure),
+                settings.tone_map == Settings::ToneMap::Reinhard ? "reinhard" : "clamp");
+  return text;
+}
+
+std::optional<Settings> display_settings(const std::string& note) {
+  float exposure = 0.0f;
+  char tone_map[16] = {};
+  int used = 0;
+  if (std::sscanf(note.c_str(), "render exposure=%f tone_map=%15s%n", &exposure, tone_map, &used) != 2 ||
+      used != static_cast<int>(note.size()) || !std::isfinite(exposure))
+    return std::nullopt;
+  Settings settings;
+  settings.exposure = exposure;
+  if (std::string(tone_map) == "reinhard") settings.tone_map = Settings::ToneMap::Reinhard;
+  else if (std::string(tone_map) != "clamp") return std::nullopt;
+  return settings;
+}
 
 }  // namespace proctex::render

@@ -2,6 +2,8 @@
 // Reconstruction filters and the film samples are splatted onto. Each tile splats into its own
 // buffer (the tile plus a margin of the filter's radius); tiles are then added to the film in a
 // fixed order, so the image does not depend on which thread rendered which tile.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "proctex/base/page_buffer.h"
@@ -85,5 +87,12 @@ image::Image to_srgb(const image::Image& linear);
 
 // Linear RGB to the picture Settings asks for: exposure, tone map (scene.h), then sRGB.
 image::Image to_display(const image::Image& linear, const Settings& settings);
+
+// How to_display makes the picture, as text kept with parts of an image (image::ImagePart's
+// display): "render exposure=E tone_map=clamp|reinhard", E printed so that it reads back exactly.
+std::string display_note(const Settings& settings);
+// The settings a display_note names (exposure and tone map; the rest default); nothing for
+// other text.
+std::optional<Settings> display_settings(const std::string& note);
 
 }  // namespace proctex::render

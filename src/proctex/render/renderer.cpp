@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 
+#include "proctex/base/error.h"
 #include "proctex/base/float_mode.h"
 #include "proctex/base/hash.h"
 #include "proctex/base/parallel.h"
@@ -97,6 +98,18 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   Film film(settings.width, settings.height, channels);
   FilmImages images = allocated.get();
   detail::OrderedMerge merge(grid, filter, channels, film, images);
+  // With RenderOptions::rows, the tiles that add nothing to those rows are merged empty (adding
+  // zeros), so that every pixel of the band is summed as in the whole image.
+  const int band_first = options.rows ? options.rows->first : 0;
+  const int band_last = options.rows ? options.rows->first + options.rows->count : settings.height;
+  if (band_first < 0 || band_last > settings.height || band_last <= band_first)
+    throw UserError("rows " + std::to_string(band_first) + " to " + std::to_string(band_last - 1) + " are not rows of the " +
+                    std::to_string(settings.height) + "-row image");
+  const int margin = static_cast<int>(std::ceil(filter.radius()));
+  const auto reaches_band = [&](std::size_t t) {
+    const int y0 = grid.y0(t), y1 = std::min(y0 + kTile, settings.height);
+    return y1 + margin > band_first && y0 - margin < band_last;
+  };
   std::atomic<double> rays{0.0};
   std::atomic<int> done{0};
   std::atomic<std::size_t> next_tile{0};
@@ -145,7 +158,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
       const int y1 = std::min(y0 + kTile, settings.height);
       std::unique_ptr<TileFilm> tile = merge.acquire(t);
       detail::ShadeStats stats;
-      for (int by = y0; by < y1; by += kBlock) {
+      for (int by = reaches_band(t) ? y0 : y1; by < y1; by += kBlock) {
         for (int bx = x0; bx < x1; bx += kBlock) {
           camera_rays(camera, bx, by, settings.width, settings.height, settings.spp, ping,
                       samples);
@@ -179,10 +192,18 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   });
 
   RenderResult result;
-  result.color = std::move(images.color);
-  result.normal = std::move(images.normal);
-  result.depth = std::move(images.depth);
-  result.albedo = std::move(images.albedo);
+  const auto band = [&](image::Image& whole) {
+    if (!options.rows || whole.pixels.empty()) return std::move(whole);
+    image::Image rows(whole.width, options.rows->count, whole.channels);
+    const std::size_t row = static_cast<std::size_t>(whole.width) * static_cast<std::size_t>(whole.channels);
+    std::copy_n(whole.pixels.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(band_first)),
+                row * static_cast<std::size_t>(options.rows->count), rows.pixels.begin());
+    return rows;
+  };
+  result.color = band(images.color);
+  result.normal = band(images.normal);
+  result.depth = band(images.depth);
+  result.albedo = band(images.albedo);
   result.rays = rays.load();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

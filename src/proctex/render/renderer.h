@@ -24,6 +24,13 @@ struct RenderOptions {
   float time_delta = 0.0f;
   std::optional<std::array<float, 2>> mouse;
   bool aovs = false;    // also fill RenderResult's normal, depth and albedo
+  // Only rows [first, first + count) of the image (a band of a job split over machines): the
+  // result holds just them, the same bits as those rows of the whole image, for only the tiles
+  // whose filter margin reaches them. (The film is still the whole image's.)
+  struct Rows {
+    int first = 0, count = 0;
+  };
+  std::optional<Rows> rows;
   std::function<void(int done, int total)> progress;  // tiles
 };
 

@@ -23,6 +23,10 @@ void check(const BakeOptions& options) {
     if (!std::isfinite(value)) throw UserError("--region: values must be finite numbers");
   if (options.region[0] == options.region[2] || options.region[1] == options.region[3])
     throw UserError("--region: x0 = x1 or y0 = y1 leaves nothing to bake");
+  if (options.first_row < 0 || options.first_row % 2 != 0 || options.row_count < 0 ||
+      options.first_row + std::max(options.row_count, 1) > options.height)
+    throw UserError("rows " + std::to_string(options.first_row) + " + " + std::to_string(options.row_count) +
+                    ": a band of the image's rows must start at an even row inside it");
 }
 
 // Where the lanes of one row of quads sit. A row of quads covers sample rows `upper` (window
@@ -112,14 +116,18 @@ void bake_channels(const Texture& texture, const vm::ParameterValues& parameters
   const std::size_t height = static_cast<std::size_t>(options.height);
   const std::size_t sample_width = width * n;
   const std::size_t sample_height = height * n;
+  // A band of rows (BakeOptions::first_row): the units that cover it; the image holds its rows.
+  const std::size_t first_row = static_cast<std::size_t>(options.first_row);
+  const std::size_t rows = options.row_count > 0 ? static_cast<std::size_t>(options.row_count) : height - first_row;
   // One work unit is two pixel rows: 2n sample rows, n rows of quads, for any n.
-  const std::size_t units = (height + 1) / 2;
+  const std::size_t first_unit = first_row / 2;
+  const std::size_t units = (first_row + rows + 1) / 2 - first_unit;
   // Plain names, not a structured binding: clang 14 (the fuzz preset's) cannot capture those.
   const float x0 = options.region[0], y0 = options.region[1], x1 = options.region[2], y1 = options.region[3];
   const QuadLayout layout(sample_width, n, x0, x1);
   const std::size_t lanes = layout.lanes;
-  if (image.width != options.width || image.height != options.height || image.channels != static_cast<int>(channels))
-    image = image::Image(options.width, options.height, static_cast<int>(channels));
+  if (image.width != options.width || image.height != static_cast<int>(rows) || image.channels != static_cast<int>(channels))
+    image = image::Image(options.width, static_cast<int>(rows), static_cast<int>(channels));
   const float weight = 1.0f / static_cast<float>(n * n);
 
   EvaluatorOptions evaluator_options;
@@ -157,7 +165,7 @@ void bake_channels(const Texture& texture, const vm::ParameterValues& parameters
       out.other.push_back(std::move(o));
     }
     std::vector<float> accumulator(2 * width * channels);
-    for (std::size_t unit = begin; unit < end; ++unit) {
+    for (std::size_t unit = first_unit + begin; unit < first_unit + end; ++unit) {
       std::fill(accumulator.begin(), accumulator.end(), 0.0f);
       for (std::size_t quad_row = 0; quad_row < static_cast<std::size_t>(n); ++quad_row) {
         // Sample rows from the top; `upper` is window y + 1 (lanes 2 and 3).
@@ -196,8 +204,9 @@ void bake_channels(const Texture& texture, const vm::ParameterValues& parameters
           pixel[3] += row.a[lane] * row.opacity[lane] * weight;
         }
       }
-      for (std::size_t y = 0; y < 2 && unit * 2 + y < height; ++y)
-        std::copy_n(&accumulator[y * width * channels], width * channels, &image.pixels[(unit * 2 + y) * width * channels]);
+      for (std::size_t y = 0; y < 2 && unit * 2 + y < first_row + rows; ++y)
+        std::copy_n(&accumulator[y * width * channels], width * channels,
+                    &image.pixels[(unit * 2 + y - first_row) * width * channels]);
     }
   });
 }

@@ -30,6 +30,10 @@ struct BakeOptions {
   float time = 0.0f;
   std::uint64_t max_iterations = 1'000'000;
   bool reference = false;  // use the scalar reference executor (tests)
+  // Only rows [first_row, first_row + row_count) of the width x height image (a band of a job
+  // split over machines; first_row even, as pixel quads pair rows): the image holds just them,
+  // the same bits as those rows of the whole bake. row_count 0: every row.
+  int first_row = 0, row_count = 0;
 };
 
 // RGBA: the program's colour, alpha times its opacity. Throws UserError for bad options and for

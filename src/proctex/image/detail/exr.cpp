@@ -6,6 +6,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 #include <ImfThreading.h>
 
 #include <algorithm>
@@ -67,18 +68,27 @@ Imf::Compression openexr_compression(ExrCompression c) {
 
 }  // namespace
 
-void write_exr(const Image& image, const fs::path& path, const fs::path& shown_path, ExrCompression compression) {
+void write_exr(const Image& image, const fs::path& path, const fs::path& shown_path, ExrCompression compression,
+               const ImagePart* part) {
   try {
-    Imf::Header header(image.width, image.height);
+    const int x0 = part ? part->x : 0, y0 = part ? part->y : 0;
+    const Imath::Box2i data(Imath::V2i(x0, y0), Imath::V2i(x0 + image.width - 1, y0 + image.height - 1));
+    const Imath::Box2i display =
+        part ? Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(part->full_width - 1, part->full_height - 1)) : data;
+    Imf::Header header(display, data);
+    if (part && !part->display.empty()) header.insert("proctexDisplay", Imf::StringAttribute(part->display));
     header.compression() = openexr_compression(compression);
     const std::size_t x_stride = sizeof(float) * static_cast<std::size_t>(image.channels);
     const std::size_t y_stride = x_stride * static_cast<std::size_t>(image.width);
+    // The slices are addressed by absolute pixel coordinates (as in read_exr).
+    const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(x0) * static_cast<std::ptrdiff_t>(x_stride) +
+                                  static_cast<std::ptrdiff_t>(y0) * static_cast<std::ptrdiff_t>(y_stride);
     Imf::FrameBuffer frame;
     for (int c = 0; c < image.channels; ++c) {
       const std::string name = channel_name(c, image.channels);
       header.channels().insert(name, Imf::Channel(Imf::FLOAT));
       // OpenEXR takes a non-const base pointer for reading and writing alike; it only reads here.
-      char* base = reinterpret_cast<char*>(const_cast<float*>(image.pixels.data() + c));
+      char* base = reinterpret_cast<char*>(const_cast<float*>(image.pixels.data() + c)) - origin;
       frame.insert(name, Imf::Slice(Imf::FLOAT, base, x_stride, y_stride));
     }
     // ZIP compresses blocks of 16 rows independently: OpenEXR's thread pool does them on every
@@ -93,6 +103,28 @@ void write_exr(const Image& image, const fs::path& path, const fs::path& shown_p
   } catch (const std::exception& e) {
     throw UserError(shown_path.string() + ": cannot write EXR: " + openexr_message(e.what()));
   }
+}
+
+ReadPart read_exr_part(const fs::path& path) {
+  ReadPart out;
+  out.image = read_exr(path);
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i data = file.header().dataWindow(), display = file.header().displayWindow();
+    const long long full_width = static_cast<long long>(display.max.x) - display.min.x + 1;
+    const long long full_height = static_cast<long long>(display.max.y) - display.min.y + 1;
+    const long long x = static_cast<long long>(data.min.x) - display.min.x, y = static_cast<long long>(data.min.y) - display.min.y;
+    if (x < 0 || y < 0 || x + out.image.width > full_width || y + out.image.height > full_height ||
+        full_width > (1LL << 30) || full_height > (1LL << 30))
+      throw UserError(path.string() + ": its data window is not inside its display window");
+    out.part = {static_cast<int>(x), static_cast<int>(y), static_cast<int>(full_width), static_cast<int>(full_height), ""};
+    if (const auto* note = file.header().findTypedAttribute<Imf::StringAttribute>("proctexDisplay")) out.part.display = note->value();
+  } catch (const UserError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw UserError(path.string() + ": cannot read image: " + openexr_message(e.what()));
+  }
+  return out;
 }
 
 Image read_exr(const fs::path& path) {

@@ -5,9 +5,12 @@
 
 #include "cli/commands.h"
 #include "cli/texture_loading.h"
+#include "proctex/base/atomic_file.h"
 #include "proctex/base/error.h"
 
 int main(int argc, char** argv) {
+  // A task a scheduler cancels leaves no temporary file behind (base/atomic_file.h).
+  proctex::remove_temporary_files_on_termination();
   CLI::App app{"proctex: procedural textures (noise, texture language, rendering)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", proctex::cli::version_text);

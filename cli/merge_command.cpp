@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/commands.h"
@@ -42,6 +43,7 @@ void run_merge(const MergeArgs& a) {
   const std::filesystem::path out(a.output);
   image::check_writable_format(out);
   std::vector<image::ReadPart> parts;
+  std::vector<std::pair<int, int>> sizes;  // each part's width and height
   image::Image whole;
   std::vector<std::uint8_t> covered;
   for (const std::string& path : a.parts) {
@@ -70,7 +72,7 @@ void run_merge(const MergeArgs& a) {
           std::string other;
           for (std::size_t k = 0; k < parts.size(); ++k) {
             const image::ImagePart& p = parts[k].part;
-            if (at.x + x >= p.x && at.x + x < p.x + parts[k].image.width && at.y + y >= p.y && at.y + y < p.y + parts[k].image.height)
+            if (at.x + x >= p.x && at.x + x < p.x + sizes[k].first && at.y + y >= p.y && at.y + y < p.y + sizes[k].second)
               other = a.parts[k];
           }
           throw UserError(path + ": overlaps " + other + " (at pixel " + std::to_string(at.x + x) + ", " + std::to_string(at.y + y) +
@@ -80,6 +82,7 @@ void run_merge(const MergeArgs& a) {
         const float* from = &part.image.pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(part.image.width) + static_cast<std::size_t>(x)) * channels];
         std::copy_n(from, channels, &whole.pixels[to * channels]);
       }
+    sizes.emplace_back(part.image.width, part.image.height);
     part.image = image::Image();  // the pixels are in the whole now
     parts.push_back(std::move(part));
   }

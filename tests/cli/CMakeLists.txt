@@ -40,3 +40,6 @@ set_tests_properties(cli.gallery_page PROPERTIES LABELS quick)
 add_test(NAME cli.glsl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples/textures)
 set_tests_properties(cli.glsl PROPERTIES LABELS quick)
+add_test(NAME cli.jobs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_test.sh $<TARGET_FILE:proctex> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli.jobs PROPERTIES LABELS quick)

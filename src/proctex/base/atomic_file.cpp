@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
+#include <cstring>
 #include <string>
 #include <system_error>
 
@@ -12,6 +14,43 @@ namespace proctex {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The temporary files being written, for the termination handler: fixed slots of fixed size,
+// because a signal handler may only read memory and call unlink (async-signal-safe).
+constexpr int kSlots = 64;
+constexpr std::size_t kPathBytes = 4096;
+struct Slot {
+  std::atomic<bool> busy{false}, live{false};
+  char path[kPathBytes];
+};
+Slot g_slots[kSlots];
+
+// Claims a slot for `path`; -1 when none is free or the path is too long (not cleaned then).
+int track(const fs::path& path) {
+  const std::string text = fs::absolute(path).string();
+  if (text.size() >= kPathBytes) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    bool expected = false;
+    if (!g_slots[i].busy.compare_exchange_strong(expected, true)) continue;
+    std::memcpy(g_slots[i].path, text.c_str(), text.size() + 1);
+    g_slots[i].live.store(true);
+    return i;
+  }
+  return -1;
+}
+
+void untrack(int slot) {
+  if (slot < 0) return;
+  g_slots[slot].live.store(false);
+  g_slots[slot].busy.store(false);
+}
+
+extern "C" void remove_temporaries_and_die(int signal) {
+  for (Slot& slot : g_slots)
+    if (slot.live.load()) ::unlink(slot.path);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
 
 fs::path temporary_beside(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
@@ -44,17 +83,24 @@ void write_file_atomically(const fs::path& path,
                     "' is not writable");
   }
   const fs::path temp = temporary_beside(path);
+  const int slot = track(temp);
   try {
     write(temp);
   } catch (...) {
     fs::remove(temp, ec);
+    untrack(slot);
     throw;
   }
   fs::rename(temp, path, ec);
+  untrack(slot);
   if (ec) {
     fs::remove(temp, ec);
     throw UserError(path.string() + ": cannot write: " + ec.message());
   }
+}
+
+void remove_temporary_files_on_termination() {
+  for (const int signal : {SIGTERM, SIGINT, SIGHUP}) std::signal(signal, remove_temporaries_and_die);
 }
 
 }  // namespace proctex

@@ -13,4 +13,10 @@ namespace proctex {
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(const std::filesystem::path&)>& write);
 
+// For programs: on SIGTERM, SIGINT or SIGHUP (what a scheduler sends a task it cancels or that
+// runs out of time, before SIGKILL), the temporary files being written are removed, then the
+// signal takes its default course. A SIGKILL can leave one (a hidden .NAME.tmpPID_N file beside
+// the target); the target itself is never half-written either way.
+void remove_temporary_files_on_termination();
+
 }  // namespace proctex

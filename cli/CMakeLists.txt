@@ -23,7 +23,9 @@ add_executable(proctex
   rd_surface.cpp
   rd_job.cpp
   field_options.cpp
+  job_file.cpp
   job_split.cpp
+  jobs_command.cpp
   merge_command.cpp
   frame_options.cpp
   output_options.cpp

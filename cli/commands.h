@@ -24,6 +24,7 @@ void add_info_command(CLI::App& app);
 void add_ir_command(CLI::App& app);
 void add_maketx_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
+void add_jobs_command(CLI::App& app);
 void add_rd_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_surface_command(CLI::App& app);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   proctex::cli::add_ir_command(app);
   proctex::cli::add_maketx_command(app);
   proctex::cli::add_merge_command(app);
+  proctex::cli::add_jobs_command(app);
   proctex::cli::add_rd_command(app);
   proctex::cli::add_render_command(app);
   proctex::cli::add_surface_command(app);

@@ -95,10 +95,11 @@ std::string slurm_script(const JobFile& job) {
     << "set -euo pipefail\n";
   if (job.tiled()) {
     s << "# The lowest task of this submission submits the merge, which runs once every task of the\n"
-      << "# array has succeeded.\n"
+      << "# array has succeeded (with the tasks' memory: it holds the whole image).\n"
       << "if [ \"${SLURM_ARRAY_TASK_ID}\" = \"${SLURM_ARRAY_TASK_MIN:-0}\" ]; then\n"
       << "  sbatch --parsable --job-name=" << job.name << "-merge --dependency=afterok:${SLURM_ARRAY_JOB_ID} --chdir="
       << shell_word(dir) << " --output=" << job.name << "-merge_%j.log" << (job.partition.empty() ? "" : " --partition=" + job.partition)
+      << (job.memory.empty() ? "" : " --mem=" + job.memory) << (job.time.empty() ? "" : " --time=" + job.time)
       << " --wrap=" << shell_word(command_line(program, merge_arguments(job))) << "\n"
       << "fi\n";
   }

@@ -76,6 +76,26 @@ for signal in TERM KILL; do
   if [ $signal = TERM ] && [ -n "$(ls -A killed)" ]; then fail "SIGTERM left $(ls -A killed)"; fi
 done
 
+# Job files: the examples' scripts, the task list, and errors naming the file, line and key.
+"$proctex" jobs slurm "$examples/jobs/turntable.toml" -o turntable.sbatch 2>/dev/null || fail "jobs slurm turntable.toml"
+grep -q '^#SBATCH --array=0-23%8$' turntable.sbatch || fail "turntable's array: $(grep array turntable.sbatch)"
+grep -q "'--frames' '0:240' '--task' \"\${SLURM_ARRAY_TASK_ID}\"'/24'" turntable.sbatch || fail "turntable's task line: $(tail -1 turntable.sbatch)"
+grep -q -- "--threads' \"\${SLURM_CPUS_PER_TASK:-0}\"" turntable.sbatch || fail "the task's threads: $(tail -1 turntable.sbatch)"
+"$proctex" jobs slurm "$examples/jobs/big_bake.toml" 2>/dev/null >big.sbatch || fail "jobs slurm big_bake.toml"
+grep -q -- "--dependency=afterok:\${SLURM_ARRAY_JOB_ID}" big.sbatch || fail "the merge's dependency: $(grep dependency big.sbatch)"
+bash -n big.sbatch || fail "the script is not valid bash"
+[ "$("$proctex" jobs list "$examples/jobs/big_bake.toml" | grep -c -- '--tile')" -eq 32 ] || fail "jobs list: not 32 tile tasks"
+printf 'command = "render"\ninput = "%s"\noutput = "f.png"\nframes = "0:4"\ntiles = 2\n' "$marble" >both.toml
+expect_error 2 "both.toml: give either frames = \"A:B\" (a turntable) or tiles = N (one image)" jobs slurm both.toml
+printf 'command = "render"\ninput = "%s"\noutput = "f.png"\nframes = "0:4"\ncpu = 2\n' "$marble" >key.toml
+expect_error 2 "key.toml:5:7: cpu: unknown key (known: name, command" jobs list key.toml
+printf 'command = "render"\ninput = "%s"\noutput = "f.png"\nframes = "0:4"\nargs = ["-o", "x.png"]\n' "$marble" >own.toml
+expect_error 2 "own.toml:5:9: args\[0\]: -o is set by the job itself" jobs slurm own.toml
+printf 'command = "bake"\ninput = "nothere.ptl"\noutput = "f.png"\ntiles = 2\n' >missing.toml
+expect_error 2 "missing.toml:2:9: input: file not found" jobs slurm missing.toml
+printf 'command = "bake"\ninput = "%s"\noutput = "f.png"\ntiles = 2\n[resources]\nmemory = "lots"\n' "$marble" >memory.toml
+expect_error 2 "memory.toml:6:10: resources.memory: expected megabytes or a size such as \"8G\"" jobs slurm memory.toml
+
 # merge's errors name the part or the rows.
 "$proctex" render "$marble" --size 64x100 --tile 0/3 -o m0.exr 2>/dev/null
 "$proctex" render "$marble" --size 64x100 --tile 1/3 -o m1.exr 2>/dev/null

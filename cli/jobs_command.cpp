@@ -1,4 +1,4 @@
-// `proctex jobs list JOB.toml` and `proctex jobs slurm JOB.toml [-o job.sbatch]` (docs/cluster.md):
+// `proctex jobs list JOB.toml [--merge]` and `proctex jobs slurm JOB.toml [-o job.sbatch]` (docs/cluster.md):
 // a job file's tasks as command lines, one per line (for GNU parallel or any runner), or as a
 // Slurm batch script: a job array of the tasks (SLURM_ARRAY_TASK_ID the task, %M the cap on
 // tasks at once) whose lowest task submits the merge of a tiled job, to run once every task
@@ -60,6 +60,7 @@ std::string this_program() {
 
 struct JobsArgs {
   std::string job, output;
+  bool merge = false;  // list: the merge's command instead of the tasks'
 };
 
 void run_list(const JobsArgs& a) {
@@ -68,11 +69,13 @@ void run_list(const JobsArgs& a) {
   std::ostringstream out;
   const fs::path folder = fs::path(job.output).parent_path();
   const std::string mkdir = folder.empty() ? "" : "mkdir -p " + shell_word(folder.string()) + " && ";
-  for (int t = 0; t < job.tasks; ++t)
+  if (a.merge) {
+    if (!job.tiled()) throw UserError(a.job + ": --merge: a job of frames has nothing to merge");
+    out << "cd " << shell_word(job.directory.string()) << " && " << command_line(program, merge_arguments(job)) << "\n";
+  }
+  for (int t = 0; t < job.tasks && !a.merge; ++t)
     out << "cd " << shell_word(job.directory.string()) << " && " << mkdir
         << command_line(program, task_arguments(job, std::to_string(t), "0")) << "\n";
-  if (job.tiled()) out << "# once every task has succeeded:\ncd " << shell_word(job.directory.string()) << " && "
-                       << command_line(program, merge_arguments(job)) << "\n";
   std::fputs(out.str().c_str(), stdout);
 }
 
@@ -132,6 +135,7 @@ void add_jobs_command(CLI::App& app) {
   auto list = std::make_shared<JobsArgs>();
   CLI::App* l = jobs->add_subcommand("list", "print the job's tasks, one command line each (for GNU parallel)");
   l->add_option("JOB", list->job, "the job file (.toml)")->required();
+  l->add_flag("--merge", list->merge, "print the merge of a tiled job instead (run it once every task has succeeded)");
   l->callback([list] { run_list(*list); });
   auto slurm = std::make_shared<JobsArgs>();
   CLI::App* s = jobs->add_subcommand("slurm", "write the job as a Slurm batch script: a job array and, for tiles, their merge");

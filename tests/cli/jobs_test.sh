@@ -85,6 +85,14 @@ grep -q -- "--threads' \"\${SLURM_CPUS_PER_TASK:-0}\"" turntable.sbatch || fail 
 grep -q -- "--dependency=afterok:\${SLURM_ARRAY_JOB_ID}" big.sbatch || fail "the merge's dependency: $(grep dependency big.sbatch)"
 bash -n big.sbatch || fail "the script is not valid bash"
 [ "$("$proctex" jobs list "$examples/jobs/big_bake.toml" | grep -c -- '--tile')" -eq 32 ] || fail "jobs list: not 32 tile tasks"
+# jobs list runs as it says: a 3-tile bake's tasks, then its merge, equal one run.
+mkdir -p listed
+printf 'command = "bake"\ninput = "%s"\noutput = "out/m.png"\nargs = ["--size", "70x90"]\ntiles = 3\n' "$marble" >listed/job.toml
+"$proctex" jobs list listed/job.toml | sh 2>/dev/null && "$proctex" jobs list listed/job.toml --merge | sh 2>/dev/null \
+  || fail "jobs list's commands failed"
+"$proctex" bake "$marble" --size 70x90 -o listed/one.png 2>/dev/null
+cmp -s listed/one.png listed/out/m.png || fail "jobs list's tasks and merge differ from one run"
+expect_error 2 "turntable.toml: --merge: a job of frames has nothing to merge" jobs list "$examples/jobs/turntable.toml" --merge
 printf 'command = "render"\ninput = "%s"\noutput = "f.png"\nframes = "0:4"\ntiles = 2\n' "$marble" >both.toml
 expect_error 2 "both.toml: give either frames = \"A:B\" (a turntable) or tiles = N (one image)" jobs slurm both.toml
 printf 'command = "render"\ninput = "%s"\noutput = "f.png"\nframes = "0:4"\ncpu = 2\n' "$marble" >key.toml

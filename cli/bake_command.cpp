@@ -117,7 +117,7 @@ void print_points(const texture::Texture& texture, const vm::ParameterValues& pa
 
 // --mesh: the texture baked into the mesh's UV atlas.
 void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues& parameters,
-                     const BakeArgs& a, Size size) {
+                     const BakeArgs& a, Size size, const std::optional<RowBand>& band) {
   texture::AtlasOptions options;
   options.width = size.width;
   options.height = size.height;
@@ -127,6 +127,7 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   options.time = a.time;
   options.max_iterations = a.max_iterations;
   options.reference = a.reference;
+  if (band) options.first_row = band->first, options.row_count = band->count;
   check_curvature_scale(a.curvature_scale);
   parse_geodesic_sources(a.geodesic_from);  // malformed points and missing regions, before the mesh
   try {
@@ -167,10 +168,14 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (a.srgb) encode_colour_srgb(atlas.image);
-  image::write_image(atlas.image, a.output, write_options(a.compression, a.output));
-  const double texels = static_cast<double>(size.width) * size.height;
+  if (band)
+    image::write_image_part(atlas.image, {0, band->first, size.width, size.height, ""}, a.output,
+                            write_options(a.compression, a.output));
+  else
+    image::write_image(atlas.image, a.output, write_options(a.compression, a.output));
+  const double texels = static_cast<double>(size.width) * atlas.image.height;
   std::fprintf(stderr, "%s: %dx%d atlas of %s (%zu triangles, %.1f%% of texels covered), %d spp, %.3f s, %.1f Mtexels/s\n",
-               a.output.c_str(), size.width, size.height, a.mesh.c_str(), mesh.triangles.size(),
+               a.output.c_str(), size.width, atlas.image.height, a.mesh.c_str(), mesh.triangles.size(),
                100.0 * static_cast<double>(atlas.covered_texels) / texels, a.spp * a.spp, seconds,
                texels / seconds * 1e-6);
   if (atlas.overlapping_samples > 0)
@@ -210,8 +215,8 @@ void run_bake(const BakeArgs& a) {
   const Size size = parse_size("--size", a.size);
   std::optional<RowBand> band;
   if (!a.tile.empty()) {
-    if (!a.mesh.empty() || !a.show.empty() || !a.points.empty())
-      throw UserError("--tile " + a.tile + ": splits a bake of the plane (not --mesh, --show or --points)");
+    if (!a.show.empty() || !a.points.empty())
+      throw UserError("--tile " + a.tile + ": splits a bake of the plane or of an atlas (not --show or --points)");
     if (std::filesystem::path(a.output).extension() != ".exr")
       throw UserError("--tile " + a.tile + ": a tile is written as an EXR part of the whole image (give -o PART.exr); "
                       "proctex merge joins the parts into a PNG or EXR");
@@ -228,7 +233,7 @@ void run_bake(const BakeArgs& a) {
   texture::apply_settings(parameters, a.settings);
   if (!a.points.empty()) return print_points(*texture, parameters, a);
 
-  if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size);
+  if (!a.mesh.empty()) return bake_mesh_atlas(*texture, parameters, a, size, band);
   texture::BakeOptions options = plane_options(a, size);
   if (band) options.first_row = band->first, options.row_count = band->count;
   const auto start = std::chrono::steady_clock::now();

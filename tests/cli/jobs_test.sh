@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Jobs split over machines (docs/cluster.md), from the outside: render and bake --tile I/N
+# Jobs split over machines (docs/cluster.md), from the outside: render, bake and atlas --tile I/N
 # merged by proctex merge equal the single run byte for byte for N = 1, 3, 7 and sizes that are
 # not multiples of the 32-row bands; a turntable's --task I/N slices make the same frames; a
 # task run again with --skip-existing does nothing; a task killed part way leaves no output
@@ -31,6 +31,22 @@ for size in 100x77 64x230; do
       cmp -s "baked_$size.$ext" "bm.$ext" || fail "$size bake: $n tiles merged to .$ext differ from one run"
     done
     rm -f r${n}_*.exr b${n}_*.exr
+  done
+done
+# Atlas bakes of a mesh, gutter and all, for N = 1, 3, 7 (and a gutter of 40 texels, wider than
+# a band).
+ball="$examples/meshes/ball.obj"
+for gutter in 4 40; do
+  "$proctex" bake "$marble" --mesh "$ball" --size 150x233 --spp 2 --gutter $gutter -o atlas.exr 2>/dev/null
+  "$proctex" bake "$marble" --mesh "$ball" --size 150x233 --spp 2 --gutter $gutter -o atlas.png 2>/dev/null
+  for n in 1 3 7; do
+    for ((i = 0; i < n; i++)); do
+      "$proctex" bake "$marble" --mesh "$ball" --size 150x233 --spp 2 --gutter $gutter --tile $i/$n -o "a${n}_$i.exr" 2>/dev/null \
+        || fail "bake --mesh --tile $i/$n"
+    done
+    "$proctex" merge a${n}_*.exr -o am.exr 2>/dev/null && "$proctex" merge a${n}_*.exr -o am.png 2>/dev/null || fail "merge of $n atlas tiles"
+    cmp -s atlas.exr am.exr && cmp -s atlas.png am.png || fail "atlas with gutter $gutter: $n tiles merged differ from one run"
+    rm -f a${n}_*.exr
   done
 done
 # A part holds its band as the data window inside the whole display window (what oiiotool reads).
@@ -125,7 +141,7 @@ expect_error 2 "--tile 1/2: a tile is written as an EXR part of the whole image 
 expect_error 2 "--tile '2/2': expected 0 <= I < N" render "$marble" --tile 2/2 -o out/x.exr
 expect_error 2 "--tile 'a/b': expected I/N" bake "$marble" --tile a/b -o out/x.exr
 expect_error 2 "--task 0/2: splits the frames of --frames A:B" render "$marble" --task 0/2 -o out/x.png
-expect_error 2 "--tile 0/2: splits a bake of the plane" bake "$marble" --mesh "$examples/meshes/ball.obj" --tile 0/2 -o out/x.exr
+expect_error 2 "--tile 0/2: splits a bake of the plane or of an atlas" bake "$marble" --show t --tile 0/2 -o out/x.exr
 
 [ "$failures" -eq 0 ] || exit 1
 echo "jobs_test: all passed"

@@ -181,13 +181,26 @@ class AtlasBaker {
   }
 
   void run(AtlasImage& result) {
+    // The rows baked: all, or a band with the rows its gutter reads, out to whole chunks (each
+    // chunk rasterises its triangles from its first row, so a chunk is baked whole or not at all).
+    const std::size_t band_first = static_cast<std::size_t>(options_.first_row);
+    const std::size_t band_rows = options_.row_count > 0 ? static_cast<std::size_t>(options_.row_count) : height_;
+    const std::size_t gutter = static_cast<std::size_t>(std::max(0, options_.gutter));
+    const std::size_t rows_per_chunk = 2 * kUnitsPerChunk;
+    const std::size_t first_chunk = (band_first - std::min(band_first, gutter)) / rows_per_chunk;
+    const std::size_t last_chunk = (std::min(height_, band_first + band_rows + gutter) + rows_per_chunk - 1) / rows_per_chunk;
+    row_offset_ = first_chunk * rows_per_chunk;
+    const std::size_t held_rows = std::min(height_, last_chunk * rows_per_chunk) - row_offset_;
+    const std::size_t first_unit = first_chunk * kUnitsPerChunk;
+    const std::size_t units = std::min(units_, last_chunk * kUnitsPerChunk) - first_unit;
     image::Image& image = result.image;
-    if (image.width != options_.width || image.height != options_.height || image.channels != 4)
-      image = image::Image(options_.width, options_.height, 4);
-    result.covered_samples.resize(width_ * height_);  // every texel is written
+    if (image.width != options_.width || image.height != static_cast<int>(held_rows) || image.channels != 4)
+      image = image::Image(options_.width, static_cast<int>(held_rows), 4);
+    result.covered_samples.resize(width_ * held_rows);  // every texel is written
     std::atomic<std::size_t> overlapping{0}, covered{0};
-    parallel_for_chunks(units_, kUnitsPerChunk, options_.threads,
-                        [&](std::size_t begin, std::size_t end) {
+    parallel_for_chunks(units, kUnitsPerChunk, options_.threads,
+                        [&](std::size_t chunk_begin, std::size_t chunk_end) {
+                          const std::size_t begin = first_unit + chunk_begin, end = first_unit + chunk_end;
                           std::unique_ptr<Scratch> scratch = scratch_pool().take();
                           scratch->lanes.reset(options_.fields);
                           scratch->accumulator.resize(2 * width_);
@@ -204,14 +217,27 @@ class AtlasBaker {
     result.overlapping_samples = overlapping;
     result.covered_texels = covered;
     fill_gutter(result.image, result.covered_samples, options_.gutter, options_.threads);
+    if (held_rows != band_rows) keep_band(result, band_first - row_offset_, band_rows);
+  }
+
+  // The band's rows of what was baked, and its covered texels.
+  void keep_band(AtlasImage& result, std::size_t first, std::size_t rows) const {
+    image::Image band(static_cast<int>(width_), static_cast<int>(rows), 4);
+    std::copy_n(result.image.pixels.begin() + static_cast<std::ptrdiff_t>(first * width_ * 4), rows * width_ * 4, band.pixels.begin());
+    result.image = std::move(band);
+    std::vector<std::uint16_t> covered(result.covered_samples.begin() + static_cast<std::ptrdiff_t>(first * width_),
+                                       result.covered_samples.begin() + static_cast<std::ptrdiff_t>((first + rows) * width_));
+    result.covered_samples = std::move(covered);
+    result.covered_texels = static_cast<std::size_t>(
+        std::count_if(result.covered_samples.begin(), result.covered_samples.end(), [](std::uint16_t s) { return s > 0; }));
   }
 
  private:
   // Two texel rows.
   void bake_unit(std::size_t unit, ChunkState& state) const {
     AtlasImage& result = *state.result;
-    state.unit_texel = unit * 2 * width_;
-    const std::size_t texels = std::min(2 * width_, width_ * height_ - state.unit_texel);
+    state.unit_texel = (unit * 2 - row_offset_) * width_;
+    const std::size_t texels = std::min(2 * width_, result.covered_samples.size() - state.unit_texel);
     if (n_ == 1)
       std::fill_n(&result.covered_samples[state.unit_texel], texels, std::uint16_t{0});
     else
@@ -465,7 +491,7 @@ class AtlasBaker {
   std::size_t resolve(std::size_t unit, const Accumulator& accumulator, AtlasImage& result) const {
     std::size_t covered_texels = 0;
     for (std::size_t r = 0; r < 2 && unit * 2 + r < height_; ++r) {
-      const std::size_t row = unit * 2 + r;
+      const std::size_t row = unit * 2 + r - row_offset_;  // in the rows held
       float* pixels = &result.image.pixels[row * width_ * 4];
       std::uint16_t* covered = &result.covered_samples[row * width_];
       for (std::size_t i = 0; i < width_; ++i) {
@@ -490,6 +516,7 @@ class AtlasBaker {
   EvaluatorOptions evaluator_options_;
   std::vector<float> sample_u_;
   std::vector<std::uint32_t> texel_column_;
+  std::size_t row_offset_ = 0;  // the first row baked (the result's row 0)
 };
 
 }  // namespace
@@ -511,6 +538,12 @@ void check_atlas_options(const AtlasOptions& options) {
                     std::to_string(kMaxAtlasGutter));
   if (!options.fields.empty() && !options.fill_fields)
     throw std::invalid_argument("AtlasOptions: fields without fill_fields");
+}
+
+void check_atlas_rows(const AtlasOptions& options) {
+  if (options.first_row < 0 || options.row_count < 0 || options.first_row + std::max(options.row_count, 1) > options.height)
+    throw UserError("rows " + std::to_string(options.first_row) + " + " + std::to_string(options.row_count) +
+                    ": a band of the atlas's rows must lie inside it");
 }
 
 void check_atlas_mesh(const mesh::TriangleMesh& mesh, const std::string& mesh_name) {
@@ -563,6 +596,7 @@ void bake_atlas_into(const Texture& texture, const vm::ParameterValues& paramete
                      const mesh::TriangleMesh& mesh, const AtlasOptions& options,
                      AtlasImage& atlas, const std::string& mesh_name) {
   check_atlas_options(options);
+  check_atlas_rows(options);
   check_atlas_mesh(mesh, mesh_name);
   AtlasBaker baker(texture, parameters, mesh, options);
   baker.run(atlas);

@@ -80,10 +80,14 @@ struct AtlasOptions {
   // It is called from the thread that shades the batch, so from several threads at once.
   std::vector<std::string> fields;
   std::function<void(const SurfaceBatch& points, std::span<float* const> planes)> fill_fields;
+  // Only rows [first_row, first_row + row_count) of the atlas (a band of a job split over
+  // machines): AtlasImage holds just them, the same bits as those rows of the whole atlas, gutter
+  // included (the rows within `gutter` of the band are baked too, for it). row_count 0: all.
+  int first_row = 0, row_count = 0;
 };
 
 struct AtlasImage {
-  image::Image image;  // width x height RGBA
+  image::Image image;  // width x height RGBA (x row_count, for a band)
   // Per texel (row-major, row 0 at the top): how many of its samples a triangle covers
   // (0 .. spp^2). Gutter texels count 0.
   std::vector<std::uint16_t> covered_samples;

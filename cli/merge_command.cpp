@@ -3,6 +3,8 @@
 // into the whole, the same bytes as the image made in one run (docs/cluster.md). Every pixel
 // must come from exactly one part; a part of another image, a missing part or an overlap is an
 // error naming the part or the rows.
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -64,24 +66,25 @@ void run_merge(const MergeArgs& a) {
         throw UserError(path + ": made for another picture ('" + at.display + "') than " + a.parts.front() + " ('" +
                         first.part.display + "')");
     }
-    const std::size_t channels = static_cast<std::size_t>(whole.channels);
-    for (int y = 0; y < part.image.height; ++y)
-      for (int x = 0; x < part.image.width; ++x) {
-        const std::size_t to = static_cast<std::size_t>(at.y + y) * static_cast<std::size_t>(whole.width) + static_cast<std::size_t>(at.x + x);
-        if (covered[to]) {
-          std::string other;
-          for (std::size_t k = 0; k < parts.size(); ++k) {
-            const image::ImagePart& p = parts[k].part;
-            if (at.x + x >= p.x && at.x + x < p.x + sizes[k].first && at.y + y >= p.y && at.y + y < p.y + sizes[k].second)
-              other = a.parts[k];
-          }
-          throw UserError(path + ": overlaps " + other + " (at pixel " + std::to_string(at.x + x) + ", " + std::to_string(at.y + y) +
-                          "); each pixel must come from one part");
+    // Row by row: a run of the part's pixels, none of them covered yet.
+    const std::size_t channels = static_cast<std::size_t>(whole.channels), w = static_cast<std::size_t>(part.image.width);
+    for (int y = 0; y < part.image.height; ++y) {
+      const std::size_t to = static_cast<std::size_t>(at.y + y) * static_cast<std::size_t>(whole.width) + static_cast<std::size_t>(at.x);
+      const auto taken = std::find(covered.begin() + static_cast<std::ptrdiff_t>(to), covered.begin() + static_cast<std::ptrdiff_t>(to + w),
+                                   std::uint8_t{1});
+      if (taken != covered.begin() + static_cast<std::ptrdiff_t>(to + w)) {
+        const int x = at.x + static_cast<int>(taken - (covered.begin() + static_cast<std::ptrdiff_t>(to)));
+        std::string other;
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+          const image::ImagePart& p = parts[k].part;
+          if (x >= p.x && x < p.x + sizes[k].first && at.y + y >= p.y && at.y + y < p.y + sizes[k].second) other = a.parts[k];
         }
-        covered[to] = 1;
-        const float* from = &part.image.pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(part.image.width) + static_cast<std::size_t>(x)) * channels];
-        std::copy_n(from, channels, &whole.pixels[to * channels]);
+        throw UserError(path + ": overlaps " + other + " (at pixel " + std::to_string(x) + ", " + std::to_string(at.y + y) +
+                        "); each pixel must come from one part");
       }
+      std::fill_n(covered.begin() + static_cast<std::ptrdiff_t>(to), w, std::uint8_t{1});
+      std::copy_n(&part.image.pixels[static_cast<std::size_t>(y) * w * channels], w * channels, &whole.pixels[to * channels]);
+    }
     sizes.emplace_back(part.image.width, part.image.height);
     part.image = image::Image();  // the pixels are in the whole now
     parts.push_back(std::move(part));

@@ -33,6 +33,11 @@ for size in 100x77 64x230; do
     rm -f r${n}_*.exr b${n}_*.exr
   done
 done
+# The widest filter (Mitchell's, 2 pixels) across the bands' edges, and reflections.
+"$proctex" render "$examples/scenes/gallery/marble_vase.toml" --size 70x100 --filter mitchell -o mitchell.png 2>/dev/null
+for i in 0 1 2; do "$proctex" render "$examples/scenes/gallery/marble_vase.toml" --size 70x100 --filter mitchell --tile $i/3 -o "mi_$i.exr" 2>/dev/null; done
+"$proctex" merge mi_*.exr -o mi.png 2>/dev/null && cmp -s mitchell.png mi.png || fail "a scene with the Mitchell filter: tiles merged differ"
+
 # Atlas bakes of a mesh, gutter and all, for N = 1, 3, 7 (and a gutter of 40 texels, wider than
 # a band).
 ball="$examples/meshes/ball.obj"

@@ -105,11 +105,10 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   if (band_first < 0 || band_last > settings.height || band_last <= band_first)
     throw UserError("rows " + std::to_string(band_first) + " to " + std::to_string(band_last - 1) + " are not rows of the " +
                     std::to_string(settings.height) + "-row image");
+  // Blocks of rows whose samples' filter footprint misses the band are not traced either: a
+  // pixel's sum is formed from the same samples in the same order without them.
   const int margin = static_cast<int>(std::ceil(filter.radius()));
-  const auto reaches_band = [&](std::size_t t) {
-    const int y0 = grid.y0(t), y1 = std::min(y0 + kTile, settings.height);
-    return y1 + margin > band_first && y0 - margin < band_last;
-  };
+  const auto reaches_band = [&](int y0, int rows) { return y0 + rows + margin > band_first && y0 - margin < band_last; };
   std::atomic<double> rays{0.0};
   std::atomic<int> done{0};
   std::atomic<std::size_t> next_tile{0};
@@ -158,7 +157,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
       const int y1 = std::min(y0 + kTile, settings.height);
       std::unique_ptr<TileFilm> tile = merge.acquire(t);
       detail::ShadeStats stats;
-      for (int by = reaches_band(t) ? y0 : y1; by < y1; by += kBlock) {
+      for (int by = y0; by < y1; by += kBlock) {
+        if (!reaches_band(by, std::min(kBlock, y1 - by))) continue;
         for (int bx = x0; bx < x1; bx += kBlock) {
           camera_rays(camera, bx, by, settings.width, settings.height, settings.spp, ping,
                       samples);

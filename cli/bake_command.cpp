@@ -115,9 +115,16 @@ void print_points(const texture::Texture& texture, const vm::ParameterValues& pa
   std::cout << out.str();
 }
 
-// --mesh: the texture baked into the mesh's UV atlas.
-void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues& parameters,
-                     const BakeArgs& a, Size size, const std::optional<RowBand>& band) {
+struct AtlasBake {
+  texture::AtlasImage atlas;
+  double seconds = 0.0;
+  std::size_t triangles = 0;
+};
+
+// The texture baked into --mesh's UV atlas (a band of it, with `band`), its fields and geometry
+// inputs read at each texel's point.
+AtlasBake atlas_of(const texture::Texture& texture, const vm::ParameterValues& parameters, const BakeArgs& a, Size size,
+                   const std::optional<RowBand>& band) {
   texture::AtlasOptions options;
   options.width = size.width;
   options.height = size.height;
@@ -164,9 +171,20 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
       }
     };
   const auto start = std::chrono::steady_clock::now();
-  texture::AtlasImage atlas = texture::bake_atlas(texture, parameters, mesh, options, a.mesh);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  AtlasBake out{texture::bake_atlas(texture, parameters, mesh, options, a.mesh), 0.0, mesh.triangles.size()};
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (out.atlas.overlapping_samples > 0)
+    std::fprintf(stderr, "%s: warning: %zu samples lie in more than one UV triangle (overlapping uv); each takes the lowest-numbered triangle\n",
+                 a.mesh.c_str(), out.atlas.overlapping_samples);
+  return out;
+}
+
+// --mesh: the texture baked into the mesh's UV atlas, written.
+void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues& parameters,
+                     const BakeArgs& a, Size size, const std::optional<RowBand>& band) {
+  AtlasBake baked = atlas_of(texture, parameters, a, size, band);
+  texture::AtlasImage& atlas = baked.atlas;
+  const double seconds = baked.seconds;
   if (a.srgb) encode_colour_srgb(atlas.image);
   if (band)
     image::write_image_part(atlas.image, {0, band->first, size.width, size.height, ""}, a.output,
@@ -175,12 +193,9 @@ void bake_mesh_atlas(const texture::Texture& texture, const vm::ParameterValues&
     image::write_image(atlas.image, a.output, write_options(a.compression, a.output));
   const double texels = static_cast<double>(size.width) * atlas.image.height;
   std::fprintf(stderr, "%s: %dx%d atlas of %s (%zu triangles, %.1f%% of texels covered), %d spp, %.3f s, %.1f Mtexels/s\n",
-               a.output.c_str(), size.width, atlas.image.height, a.mesh.c_str(), mesh.triangles.size(),
+               a.output.c_str(), size.width, atlas.image.height, a.mesh.c_str(), baked.triangles,
                100.0 * static_cast<double>(atlas.covered_texels) / texels, a.spp * a.spp, seconds,
                texels / seconds * 1e-6);
-  if (atlas.overlapping_samples > 0)
-    std::fprintf(stderr, "%s: warning: %zu samples lie in more than one UV triangle (overlapping uv); each takes the lowest-numbered triangle\n",
-                 a.mesh.c_str(), atlas.overlapping_samples);
 }
 
 texture::BakeOptions plane_options(const BakeArgs& a, const Size& size) {
@@ -198,12 +213,15 @@ texture::BakeOptions plane_options(const BakeArgs& a, const Size& size) {
   return options;
 }
 
-// --show: the plane's bake of a value inside the texture (show_probe.h).
+// --show: a value inside the texture baked on the plane, or into --mesh's atlas (show_probe.h).
 void run_show(const BakeArgs& a, const Size& size) {
   if (a.output.empty()) throw UserError("--show writes an image: give -o OUTPUT");
-  if (!a.mesh.empty()) throw UserError("--show bakes the plane; it cannot be combined with --mesh yet");
   ShowArgs show{a.path, a.show, a.output, a.settings, size.width, size.height, a.time, a.frame, a.mouse};
-  bake_show(show, plane_options(a, size));
+  if (a.mesh.empty()) return bake_show(show, plane_options(a, size));
+  // An atlas bakes colours only: the value's (x, y, z), then its (w, components), in two bakes.
+  const ShownTexture xyz = show_colour_texture(show, 0), w_count = show_colour_texture(show, 1);
+  bake_atlas_show(show, atlas_of(*xyz.texture, xyz.parameters, a, size, std::nullopt).atlas.image,
+                  atlas_of(*w_count.texture, w_count.parameters, a, size, std::nullopt).atlas.image);
 }
 
 void run_bake(const BakeArgs& a) {

@@ -53,26 +53,70 @@ std::string read_source(const std::string& path) {
   return text.str();
 }
 
+// The shown value's image (probe: 5 channels, the 4 components and their count), written and
+// summed up; `outside` marks texels no chart covers (atlases), or is empty.
+void write_shown(const ShowArgs& args, const texture::ProbeRequest& request, const image::Image& probe,
+                 const std::vector<std::uint8_t>& outside);
+
+ShownTexture bound(const ShowArgs& args, std::shared_ptr<const texture::Texture> texture) {
+  vm::ParameterValues parameters(texture->executable());
+  ShownTexture out{std::move(texture), std::move(parameters)};
+  texture::bind_conventions(out.parameters, frame_inputs(args.width, args.height, args.time, args.frame, args.mouse));
+  texture::apply_settings(out.parameters, args.settings);
+  return out;
+}
+
 }  // namespace
 
 void bake_show(const ShowArgs& args, const texture::BakeOptions& options) {
   const texture::ProbeRequest request = texture::parse_probe(args.show);
-  const auto texture = compile_texture(texture::probe_source(read_source(args.texture_path), request), args.texture_path);
-  vm::ParameterValues parameters(texture->executable());
-  texture::bind_conventions(parameters, frame_inputs(args.width, args.height, args.time, args.frame, args.mouse));
-  texture::apply_settings(parameters, args.settings);
+  const ShownTexture shown =
+      bound(args, compile_texture(texture::probe_source(read_source(args.texture_path), request), args.texture_path));
   const std::vector<std::string> names(texture::kProbeOutputs.begin(), texture::kProbeOutputs.end());
-  const image::Image probe = texture::bake_outputs(*texture, parameters, options, names);
+  write_shown(args, request, texture::bake_outputs(*shown.texture, shown.parameters, options, names), {});
+}
 
+ShownTexture show_colour_texture(const ShowArgs& args, int part) {
+  const texture::ProbeRequest request = texture::parse_probe(args.show);
+  const std::string source = read_source(args.texture_path);
+  const auto original = compile_texture(source, args.texture_path);
+  std::string colour = "gl_FragColor";
+  int components = 4;
+  for (const ir::Output& o : original->program().outputs)
+    if (o.role == ir::OutputRole::Color) colour = o.name, components = static_cast<int>(o.regs.size());
+  const std::string rgb = part == 0 ? "ptl_probe_value.xyz" : "vec3(ptl_probe_value.w, ptl_probe_count, 0.0)";
+  return bound(args, compile_texture(texture::probe_rgb_source(source, request, colour, components, rgb), args.texture_path));
+}
+
+void bake_atlas_show(const ShowArgs& args, const image::Image& part0, const image::Image& part1) {
+  image::Image probe(part0.width, part0.height, 5);
+  std::vector<std::uint8_t> outside(part0.pixel_count());
+  for (std::size_t i = 0; i < part0.pixel_count(); ++i) {
+    for (std::size_t c = 0; c < 3; ++c) probe.pixels[i * 5 + c] = part0.pixels[i * 4 + c];
+    probe.pixels[i * 5 + 3] = part1.pixels[i * 4];
+    probe.pixels[i * 5 + 4] = part1.pixels[i * 4 + 1];
+    outside[i] = part0.pixels[i * 4 + 3] <= 0.0f;
+  }
+  write_shown(args, texture::parse_probe(args.show), probe, outside);
+}
+
+namespace {
+
+void write_shown(const ShowArgs& args, const texture::ProbeRequest& request, const image::Image& probe,
+                 const std::vector<std::uint8_t>& outside) {
   // How many components the value has (the same wherever it was reached), and each one's range.
   const std::size_t pixels = probe.pixel_count();
   int components = 0;
-  std::size_t unreached = 0;
+  std::size_t unreached = 0, off_charts = 0;
   std::array<float, 4> lo, hi;
   lo.fill(std::numeric_limits<float>::infinity());
   hi.fill(-std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < pixels; ++i) {
     const float n = probe.pixels[i * 5 + 4];
+    if (!outside.empty() && outside[i]) {
+      ++off_charts;
+      continue;
+    }
     if (!(n > 0.5f)) {
       ++unreached;
       continue;
@@ -91,7 +135,7 @@ void bake_show(const ShowArgs& args, const texture::BakeOptions& options) {
   image::Image out(probe.width, probe.height, raw ? components : 4);
   for (std::size_t i = 0; i < pixels; ++i) {
     const float* p = &probe.pixels[i * 5];
-    const bool reached = p[4] > 0.5f;
+    const bool reached = p[4] > 0.5f && (outside.empty() || !outside[i]);
     float* q = &out.pixels[i * static_cast<std::size_t>(out.channels)];
     if (raw) {
       for (int c = 0; c < components; ++c) q[c] = p[c];
@@ -116,8 +160,11 @@ void bake_show(const ShowArgs& args, const texture::BakeOptions& options) {
     else std::printf(", %c in [%g, %g]", kAxes[c], lo[static_cast<std::size_t>(c)], hi[static_cast<std::size_t>(c)]);
   }
   if (!raw) std::printf(components == 1 ? "; false colour: low dark blue, high yellow" : "; shown as RGB");
-  if (unreached) std::printf("; %zu of %zu pixels did not reach it (transparent)", unreached, pixels);
+  if (unreached) std::printf("; %zu of %zu pixels did not reach it (transparent)", unreached, pixels - off_charts);
+  if (off_charts) std::printf("; %zu texels outside the charts (transparent)", off_charts);
   std::printf("\n");
 }
+
+}  // namespace
 
 }  // namespace proctex::cli

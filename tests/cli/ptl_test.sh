@@ -261,6 +261,25 @@ expect_failure 1 "marble.ptl:18:56: error: 'nothere' was not declared" bake "$ma
 expect_error 2 "--show t@16: line 16 has no code" bake "$marble" --show t@16 -o "$dir/out/x.png"
 expect_error 2 "--show t@9: line 9 is not inside a function" bake "$marble" --show t@9 -o "$dir/out/x.png"
 expect_error 2 "--show t@99: the texture has only 25 lines" bake "$marble" --show t@99 -o "$dir/out/x.png"
+# In a mesh's atlas (two bakes of colours): the curvature input's value equals the atlas of a
+# texture that outputs it, and a scalar's PNG is false colour with its range.
+printf 'in float curvature;\nvarying vec3 P;\nvoid main() {\n  float k = curvature * 2.0;\n  vec4 c = vec4(k, P.y, 0.5, P.x);\n  gl_FragColor = vec4(c.xyz, 1.0);\n}\n' \
+  >"$dir/mesh_show.ptl"
+sed 's/gl_FragColor = vec4(c.xyz, 1.0);/gl_FragColor = c;/' "$dir/mesh_show.ptl" >"$dir/mesh_c.ptl"
+"$proctex" bake "$dir/mesh_c.ptl" --mesh "$examples/../meshes/ball.obj" --size 64x32 --gutter 0 -o "$dir/mesh_c.npy" 2>/dev/null
+"$proctex" bake "$dir/mesh_show.ptl" --mesh "$examples/../meshes/ball.obj" --size 64x32 --gutter 0 --show c -o "$dir/mesh_show.npy" \
+  >"$dir/show.txt" 2>&1 || fail "--show with --mesh: $(cat "$dir/show.txt")"
+grep -q "^c: vec4 when main returns, x in \[1.9.*texels outside the charts (transparent)" "$dir/show.txt" || fail "--show --mesh's summary: $(cat "$dir/show.txt")"
+"$proctex" bake "$dir/mesh_show.ptl" --mesh "$examples/../meshes/ball.obj" --size 64x32 --show k@4 -o "$dir/mesh_k.png" \
+  >"$dir/show.txt" 2>&1 && grep -q "^k: float at the end of line 4, range \[1.99" "$dir/show.txt" || fail "--show k@4 --mesh: $(cat "$dir/show.txt")"
+/usr/bin/python3 - "$dir" <<'PY' || fail "--show with --mesh differs from the atlas of a texture that outputs the value"
+import sys, numpy as np
+d = sys.argv[1]
+atlas, shown = np.load(d + "/mesh_c.npy"), np.load(d + "/mesh_show.npy")
+inside = atlas[..., 3] > 0
+assert shown.shape == (32, 64, 4) and inside.sum() > 500, (shown.shape, inside.sum())  # alpha = P.x > 0
+assert np.array_equal(shown[inside], atlas[inside]), np.abs(shown[inside] - atlas[inside]).max()
+PY
 # A pasted Shadertoy shader: its mainImage is wrapped as main is; the values equal a shader
 # that outputs them.
 printf 'void mainImage(out vec4 c, in vec2 f) {\n  vec2 q = f / iResolution.xy;\n  float r = length(q - 0.5);\n  c = vec4(vec3(r), 1.0);\n}\n' \

@@ -148,10 +148,15 @@ std::string probe_source(const std::string& source, const ProbeRequest& request)
 
 std::string probe_colour_source(const std::string& source, const ProbeRequest& request, const std::string& colour_output,
                                 int colour_components) {
-  const std::string shown = "(ptl_probe_count == 1.0 ? vec3(ptl_probe_value.x) : ptl_probe_value.xyz)";
+  return probe_rgb_source(source, request, colour_output, colour_components,
+                          "(ptl_probe_count == 1.0 ? vec3(ptl_probe_value.x) : ptl_probe_value.xyz)");
+}
+
+std::string probe_rgb_source(const std::string& source, const ProbeRequest& request, const std::string& colour_output,
+                             int colour_components, const std::string& rgb) {
   return rewritten(source, request,
                    "\nvoid main() {\n  ptlm();\n  " + colour_output + " = " +
-                       (colour_components == 4 ? "vec4(" + shown + ", 1.0)" : shown) + ";\n}\n");
+                       (colour_components == 4 ? "vec4(" + rgb + ", 1.0)" : rgb) + ";\n}\n");
 }
 
 namespace {

@@ -35,4 +35,10 @@ std::string probe_source(const std::string& source, const ProbeRequest& request)
 std::string probe_colour_source(const std::string& source, const ProbeRequest& request, const std::string& colour_output,
                                 int colour_components);
 
+// The same with the colour's RGB any vec3 expression of `ptl_probe_value` (vec4) and
+// `ptl_probe_count` (float), e.g. "vec3(ptl_probe_value.w, ptl_probe_count, 0.0)": for bakes
+// that carry only colours (atlases), in two passes.
+std::string probe_rgb_source(const std::string& source, const ProbeRequest& request, const std::string& colour_output,
+                             int colour_components, const std::string& rgb);
+
 }  // namespace proctex::texture
